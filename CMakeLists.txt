@@ -1,0 +1,31 @@
+cmake_minimum_required(VERSION 3.25)
+project(fastnav VERSION 0.1.0 LANGUAGES CXX)
+
+# One build for every target; options choose what is built, never #ifdefs in core or app.
+option(FASTNAV_BUILD_TESTS "Build the Catch2 test suites" ON)
+option(FASTNAV_BUILD_HOST "Build the host tools (app, linux_pc target)" ON)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(FastnavWarnings)
+include(FastnavSanitizers)
+
+set(FASTNAV_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ data folder (Moving AI maps, protocol recordings)")
+
+add_subdirectory(core)
+if(FASTNAV_BUILD_HOST)
+  add_subdirectory(app)
+  add_subdirectory(targets/linux_pc)
+endif()
+if(FASTNAV_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,50 @@
+#pragma once
+// Cell cost values and the integer step costs the planner charges for entering a cell.
+// Values follow Nav2's costmap convention, so unknown and lethal are distinct, named sentinels.
+#include <array>
+#include <cstdint>
+
+namespace fastnav::core {
+
+using Cost = std::uint8_t;
+
+namespace cost {
+inline constexpr Cost free_space = 0;   ///< traversable at the base step cost
+inline constexpr Cost max_level = 252;  ///< 1..252 are traversal cost levels (the paper's grey tiles)
+inline constexpr Cost inscribed = 253;  ///< the robot's footprint would touch an obstacle: not traversable
+inline constexpr Cost lethal = 254;     ///< an obstacle
+inline constexpr Cost unknown = 255;    ///< never observed; the planner's options say how to treat it
+
+constexpr bool is_level(Cost c) noexcept { return c <= max_level; }
+}  // namespace cost
+
+/// Integer path-cost units. A straight free step costs 408 and a diagonal free step 577:
+/// 577/408 is a convergent of sqrt(2) (relative error 7.4e-7), so octile lengths are exact to
+/// far better than the 1e-5 of published benchmark answers while all arithmetic stays integral.
+namespace step {
+inline constexpr std::uint32_t straight = 408;
+inline constexpr std::uint32_t diagonal = 577;
+inline constexpr double units_per_cell = 408.0;
+/// A level-v cell multiplies the cost of entering it by (1 + v/16): level 16 costs 2x, level 252 ~16.75x.
+inline constexpr std::uint32_t level_divisor = 16;
+/// Marks a cell the planner may not enter in the step tables below.
+inline constexpr std::uint32_t blocked = 0;
+
+/// Cost of entering a cell of value `c` with a step of base cost `base` (0 if the cell is blocked).
+/// `unknown_cost` is what an unknown cell is treated as (cost::lethal to forbid it).
+constexpr std::uint32_t enter_cost(std::uint32_t base, Cost c, Cost unknown_cost = cost::lethal) noexcept {
+  if (c == cost::unknown) c = unknown_cost;
+  if (!cost::is_level(c)) return blocked;
+  return (base * (level_divisor + c) + level_divisor / 2) / level_divisor;
+}
+
+/// Step cost for each of the 256 cell values; built once per plan call, 1 KiB, lives in L1.
+struct Table {
+  std::array<std::uint32_t, 256> cost{};
+  constexpr Table(std::uint32_t base, Cost unknown_cost) noexcept {
+    for (unsigned c = 0; c < 256; ++c) cost[c] = enter_cost(base, static_cast<Cost>(c), unknown_cost);
+  }
+};
+}  // namespace step
+
+}  // namespace fastnav::core

@@ -1,0 +1,156 @@
+#pragma once
+// The fast A*: a fixed-memory, allocation-free grid planner (the paper's "fast" A*, made exact).
+//  - open list: a binary heap keyed on f, ties broken toward larger g;
+//  - marker arrays give O(1) open/closed tests; a per-search id invalidates them lazily, so a
+//    new search never clears them (they are cleared once every 4095 searches, when the id wraps);
+//  - 4- or 8-connectivity; a diagonal step needs both orthogonal neighbours traversable;
+//  - heuristics Manhattan, Chebyshev, octile, Euclidean, squared Euclidean, with a weight w
+//    (w = 0 is Dijkstra, w = 1 A*, w > 1 weighted A*); closed cells are reopened when a cheaper
+//    route reaches them, so every admissible heuristic gives the optimal cost at w = 1 and a cost
+//    within w x optimal at w > 1.
+// Costs are integers (core/cost.hpp): a straight free step is 408 units, a diagonal 577.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+#include "fastnav/core/grid.hpp"
+
+namespace fastnav::core {
+
+enum class Connectivity : std::uint8_t { four = 4, eight = 8 };
+
+enum class Heuristic : std::uint8_t {
+  manhattan,          ///< |dx| + |dy|: admissible with 4-connectivity only
+  chebyshev,          ///< max(|dx|, |dy|): admissible with both
+  octile,             ///< max + (sqrt2 - 1) min: exact on a free 8-connected grid ("diagonal shortcut")
+  euclidean,          ///< sqrt(dx^2 + dy^2): admissible with both
+  squared_euclidean,  ///< dx^2 + dy^2 ("Euclidean without square"): not admissible; fast and greedy
+};
+
+/// True when `h` never overestimates with this connectivity (and cost levels only raise costs).
+constexpr bool is_admissible(Heuristic h, Connectivity c) noexcept {
+  switch (h) {
+    case Heuristic::manhattan: return c == Connectivity::four;
+    case Heuristic::chebyshev:
+    case Heuristic::octile:
+    case Heuristic::euclidean: return true;
+    case Heuristic::squared_euclidean: return false;
+  }
+  return false;
+}
+
+struct PlanOptions {
+  Connectivity connectivity = Connectivity::eight;
+  Heuristic heuristic = Heuristic::octile;
+  /// Heuristic weight, 0..255; used as floor(w * 256) / 256 so that the bound w x optimal holds.
+  float weight = 1.0F;
+  /// Stop after this many expansions (0: no limit).
+  std::uint32_t max_expansions = 0;
+  /// What an unknown cell costs to enter: cost::lethal forbids it, cost::free_space is optimistic.
+  Cost unknown_as = cost::lethal;
+};
+
+enum class PlanStatus : std::uint8_t {
+  found,
+  no_path,                ///< every cell reachable from the start was searched
+  start_outside,
+  goal_outside,
+  start_blocked,
+  goal_blocked,
+  path_buffer_too_small,  ///< a path exists (cost and length are reported) but did not fit
+  budget_exhausted,       ///< max_expansions reached before the goal
+  map_too_large,          ///< the map needs more cells than the planner's capacity
+  bad_options,            ///< weight negative, not finite or above 255
+  cost_overflow,          ///< a path cost passed 2^32 - 1 units
+};
+
+const char* to_string(PlanStatus s) noexcept;
+const char* to_string(Heuristic h) noexcept;
+
+struct PlanResult {
+  PlanStatus status = PlanStatus::no_path;
+  std::uint32_t cost_units = 0;  ///< path cost in step units (found, path_buffer_too_small)
+  std::uint32_t path_cells = 0;  ///< cells on the path, start and goal included
+  std::uint32_t expansions = 0;  ///< cells taken off the open list and expanded
+  /// Path cost in cells (a straight free step costs 1).
+  double cost() const noexcept { return static_cast<double>(cost_units) / step::units_per_cell; }
+};
+
+/// A size-erased, caller-owned path buffer.
+struct PathSpan {
+  CellXY* data = nullptr;
+  std::uint32_t capacity = 0;
+  std::uint32_t size = 0;
+};
+
+/// Fixed-capacity path storage; `span()` hands it to the planner.
+template <std::uint32_t Capacity>
+struct PathBuffer {
+  std::array<CellXY, Capacity> cells{};
+  std::uint32_t size = 0;
+  PathSpan span() noexcept { return PathSpan{cells.data(), Capacity, 0}; }
+};
+
+/// The algorithm, over storage that a FastAStar<N> owns. Not templated on the capacity.
+class PlannerBase {
+ public:
+  PlannerBase(const PlannerBase&) = delete;
+  PlannerBase& operator=(const PlannerBase&) = delete;
+
+  /// Plans from `start` to `goal` on `grid` and writes the cells, start first, into `path`.
+  /// Time: O(E log E) for E expansions (E <= cells, more only when w > 1 or an inadmissible
+  ///   heuristic reopens cells), O(1) set-up: marker arrays are never cleared between searches.
+  /// Memory: none beyond the object; allocates nothing, never throws.
+  /// All-or-nothing: `path.size` is the path length on `found`, else 0.
+  PlanResult plan(const GridView& grid, CellXY start, CellXY goal, const PlanOptions& options,
+                  PathSpan& path) noexcept;
+
+  /// Padded cells (map cells plus a one-cell border) this planner can search.
+  std::size_t capacity_cells() const noexcept { return capacity_; }
+  /// Planner bytes per padded cell: g (4), marker (2), open-list entry (8).
+  static constexpr std::size_t bytes_per_cell = sizeof(std::uint32_t) + sizeof(std::uint16_t) + sizeof(std::uint64_t);
+
+ protected:
+  PlannerBase(std::uint32_t* g, std::uint16_t* mark, std::uint64_t* heap, std::size_t capacity) noexcept
+      : g_(g), mark_(mark), heap_(heap), capacity_(capacity) {}
+  ~PlannerBase() = default;
+
+ private:
+  template <class H, bool Eight>
+  PlanResult search(const GridView& grid, std::uint32_t start, std::uint32_t goal, const PlanOptions& options,
+                    PathSpan& path) noexcept;
+  std::uint16_t next_search_id() noexcept;
+
+  std::uint32_t* g_;
+  std::uint16_t* mark_;   // (search id << 4) | closed << 3 | direction from the parent
+  std::uint64_t* heap_;   // (f << 32) | cell index
+  std::size_t capacity_;
+  std::uint16_t search_id_ = 0;
+  Cost unknown_as_ = cost::lethal;
+  bool tables_ready_ = false;
+  std::array<std::uint32_t, 256> straight_{};  // step cost by cell value, 0 = blocked
+  std::array<std::uint32_t, 256> diagonal_{};
+};
+
+namespace detail {
+// Storage comes first among FastAStar's bases, so it exists before PlannerBase points at it.
+template <std::size_t Cells>
+struct PlannerStorage {
+  std::array<std::uint32_t, Cells> g{};
+  std::array<std::uint16_t, Cells> mark{};
+  std::array<std::uint64_t, Cells> heap{};
+};
+}  // namespace detail
+
+/// FastAStar<MaxWidth, MaxHeight>: a planner for maps up to that size, storage inside the object
+/// ((MaxWidth+2)*(MaxHeight+2)*bytes_per_cell bytes: put large ones in static storage).
+template <std::int32_t MaxWidth, std::int32_t MaxHeight>
+class FastAStar final : private detail::PlannerStorage<Grid<MaxWidth, MaxHeight>::capacity_padded>, public PlannerBase {
+  using Storage = detail::PlannerStorage<Grid<MaxWidth, MaxHeight>::capacity_padded>;
+
+ public:
+  static constexpr std::size_t capacity = Grid<MaxWidth, MaxHeight>::capacity_padded;
+  FastAStar() noexcept : Storage(), PlannerBase(Storage::g.data(), Storage::mark.data(), Storage::heap.data(), capacity) {}
+};
+
+}  // namespace fastnav::core

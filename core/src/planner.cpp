@@ -1,0 +1,268 @@
+#include "fastnav/core/planner.hpp"
+
+#include <cmath>
+
+namespace fastnav::core {
+namespace {
+
+constexpr std::uint16_t kMaxSearchId = 0x0FFF;
+constexpr std::uint16_t kClosedBit = 0x8;
+constexpr std::uint16_t kDirMask = 0x7;
+constexpr std::uint32_t kNoCost = 0xFFFFFFFFU;
+
+// Heuristics on absolute cell differences, in step units.
+struct Manhattan {
+  static std::uint64_t h(std::uint32_t dx, std::uint32_t dy) noexcept { return std::uint64_t{step::straight} * (dx + dy); }
+};
+struct Chebyshev {
+  static std::uint64_t h(std::uint32_t dx, std::uint32_t dy) noexcept {
+    return std::uint64_t{step::straight} * (dx > dy ? dx : dy);
+  }
+};
+struct Octile {
+  static std::uint64_t h(std::uint32_t dx, std::uint32_t dy) noexcept {
+    const std::uint32_t lo = dx < dy ? dx : dy;
+    const std::uint32_t hi = dx < dy ? dy : dx;
+    return std::uint64_t{step::straight} * hi + std::uint64_t{step::diagonal - step::straight} * lo;
+  }
+};
+struct Euclidean {
+  static std::uint64_t h(std::uint32_t dx, std::uint32_t dy) noexcept {
+    const double d = std::sqrt(static_cast<double>(dx) * dx + static_cast<double>(dy) * dy);
+    return static_cast<std::uint64_t>(d * step::units_per_cell);
+  }
+};
+struct SquaredEuclidean {
+  static std::uint64_t h(std::uint32_t dx, std::uint32_t dy) noexcept {
+    return std::uint64_t{step::straight} * (std::uint64_t{dx} * dx + std::uint64_t{dy} * dy);
+  }
+};
+
+constexpr std::uint32_t abs_diff(std::int32_t a, std::int32_t b) noexcept {
+  return a > b ? static_cast<std::uint32_t>(a - b) : static_cast<std::uint32_t>(b - a);
+}
+
+}  // namespace
+
+const char* to_string(PlanStatus s) noexcept {
+  switch (s) {
+    case PlanStatus::found: return "found";
+    case PlanStatus::no_path: return "no_path";
+    case PlanStatus::start_outside: return "start_outside";
+    case PlanStatus::goal_outside: return "goal_outside";
+    case PlanStatus::start_blocked: return "start_blocked";
+    case PlanStatus::goal_blocked: return "goal_blocked";
+    case PlanStatus::path_buffer_too_small: return "path_buffer_too_small";
+    case PlanStatus::budget_exhausted: return "budget_exhausted";
+    case PlanStatus::map_too_large: return "map_too_large";
+    case PlanStatus::bad_options: return "bad_options";
+    case PlanStatus::cost_overflow: return "cost_overflow";
+  }
+  return "unknown";
+}
+
+const char* to_string(Heuristic h) noexcept {
+  switch (h) {
+    case Heuristic::manhattan: return "manhattan";
+    case Heuristic::chebyshev: return "chebyshev";
+    case Heuristic::octile: return "octile";
+    case Heuristic::euclidean: return "euclidean";
+    case Heuristic::squared_euclidean: return "squared_euclidean";
+  }
+  return "unknown";
+}
+
+std::uint16_t PlannerBase::next_search_id() noexcept {
+  if (search_id_ >= kMaxSearchId) {
+    for (std::size_t i = 0; i < capacity_; ++i) mark_[i] = 0;
+    search_id_ = 0;
+  }
+  return ++search_id_;
+}
+
+PlanResult PlannerBase::plan(const GridView& grid, CellXY start, CellXY goal, const PlanOptions& options,
+                             PathSpan& path) noexcept {
+  path.size = 0;
+  PlanResult r;
+  if (!(options.weight >= 0.0F && options.weight <= 255.0F)) return r.status = PlanStatus::bad_options, r;
+  if (grid.cells == nullptr || grid.padded_cells() > capacity_) return r.status = PlanStatus::map_too_large, r;
+  if (!grid.contains(start)) return r.status = PlanStatus::start_outside, r;
+  if (!grid.contains(goal)) return r.status = PlanStatus::goal_outside, r;
+  if (step::enter_cost(1, grid.at(start), options.unknown_as) == step::blocked) return r.status = PlanStatus::start_blocked, r;
+  if (step::enter_cost(1, grid.at(goal), options.unknown_as) == step::blocked) return r.status = PlanStatus::goal_blocked, r;
+
+  const std::uint32_t s = grid.index(start);
+  const std::uint32_t t = grid.index(goal);
+  const bool eight = options.connectivity == Connectivity::eight;
+  switch (options.heuristic) {
+    case Heuristic::manhattan: return eight ? search<Manhattan, true>(grid, s, t, options, path) : search<Manhattan, false>(grid, s, t, options, path);
+    case Heuristic::chebyshev: return eight ? search<Chebyshev, true>(grid, s, t, options, path) : search<Chebyshev, false>(grid, s, t, options, path);
+    case Heuristic::octile: return eight ? search<Octile, true>(grid, s, t, options, path) : search<Octile, false>(grid, s, t, options, path);
+    case Heuristic::euclidean: return eight ? search<Euclidean, true>(grid, s, t, options, path) : search<Euclidean, false>(grid, s, t, options, path);
+    case Heuristic::squared_euclidean: return eight ? search<SquaredEuclidean, true>(grid, s, t, options, path) : search<SquaredEuclidean, false>(grid, s, t, options, path);
+  }
+  return r.status = PlanStatus::bad_options, r;
+}
+
+template <class H, bool Eight>
+PlanResult PlannerBase::search(const GridView& grid, std::uint32_t start, std::uint32_t goal,
+                               const PlanOptions& options, PathSpan& path) noexcept {
+  PlanResult r;
+  if (unknown_as_ != options.unknown_as || !tables_ready_) {
+    for (unsigned c = 0; c < 256; ++c) {
+      straight_[c] = step::enter_cost(step::straight, static_cast<Cost>(c), options.unknown_as);
+      diagonal_[c] = step::enter_cost(step::diagonal, static_cast<Cost>(c), options.unknown_as);
+    }
+    unknown_as_ = options.unknown_as;
+    tables_ready_ = true;
+  }
+  const Cost* const cells = grid.cells;
+  const auto stride = static_cast<std::uint32_t>(grid.stride());
+  // Direction d: 0 N, 1 S, 2 W, 3 E, 4 NW, 5 NE, 6 SW, 7 SE. A cell's marker keeps the
+  // direction of the step that reached it; offset[d] undoes it.
+  const std::uint32_t offset[8] = {stride, 0U - stride, 1U, 0U - 1U, stride + 1U, stride - 1U, 1U - stride, 0U - stride - 1U};
+  const CellXY goal_xy = grid.cell(goal);
+  const auto weight_q8 = static_cast<std::uint32_t>(options.weight * 256.0F);
+  const std::uint16_t id = next_search_id();
+  const std::uint16_t open_mark = static_cast<std::uint16_t>(id << 4);
+
+  std::uint32_t* const g = g_;
+  std::uint16_t* const mark = mark_;
+  std::uint64_t* const heap = heap_;
+  std::size_t heap_size = 0;
+
+  auto f_of = [&](std::uint32_t cell, std::uint32_t gc) noexcept -> std::uint64_t {
+    const CellXY c = grid.cell(cell);
+    const std::uint64_t f = gc + ((H::h(abs_diff(c.x, goal_xy.x), abs_diff(c.y, goal_xy.y)) * weight_q8) >> 8);
+    return f < kNoCost ? f : kNoCost;
+  };
+  // Ties on f go to the larger g: on a tie the deeper cell is nearer the goal.
+  auto less = [g](std::uint64_t a, std::uint64_t b) noexcept {
+    const auto fa = static_cast<std::uint32_t>(a >> 32);
+    const auto fb = static_cast<std::uint32_t>(b >> 32);
+    return fa < fb || (fa == fb && g[static_cast<std::uint32_t>(a)] > g[static_cast<std::uint32_t>(b)]);
+  };
+  auto sift_up = [&](std::size_t i, std::uint64_t e) noexcept {
+    while (i > 0) {
+      const std::size_t p = (i - 1) / 2;
+      if (!less(e, heap[p])) break;
+      heap[i] = heap[p];
+      i = p;
+    }
+    heap[i] = e;
+  };
+  auto sift_down = [&](std::size_t i, std::uint64_t e) noexcept {
+    for (;;) {
+      std::size_t c = 2 * i + 1;
+      if (c >= heap_size) break;
+      if (c + 1 < heap_size && less(heap[c + 1], heap[c])) ++c;
+      if (!less(heap[c], e)) break;
+      heap[i] = heap[c];
+      i = c;
+    }
+    heap[i] = e;
+  };
+  // Lazy deletion leaves stale entries behind; when they fill the array, keep one entry per open cell.
+  auto compact = [&]() noexcept {
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < heap_size; ++i) {
+      const auto cell = static_cast<std::uint32_t>(heap[i]);
+      if ((mark[cell] & kClosedBit) == 0 && (heap[i] >> 32) == f_of(cell, g[cell])) {
+        mark[cell] = static_cast<std::uint16_t>(mark[cell] | kClosedBit);  // keep it once
+        heap[kept++] = heap[i];
+      }
+    }
+    heap_size = kept;
+    for (std::size_t i = 0; i < kept; ++i) {
+      const auto cell = static_cast<std::uint32_t>(heap[i]);
+      mark[cell] = static_cast<std::uint16_t>(mark[cell] & ~kClosedBit);
+    }
+    for (std::size_t i = kept / 2; i-- > 0;) sift_down(i, heap[i]);
+  };
+  bool overflow = false;
+  auto push = [&](std::uint32_t cell, std::uint32_t gc) noexcept {
+    if (heap_size == capacity_) compact();
+    const std::uint64_t f = f_of(cell, gc);
+    if (f == kNoCost) overflow = true;
+    sift_up(heap_size++, (f << 32) | cell);
+  };
+
+  g[start] = 0;
+  mark[start] = open_mark;
+  push(start, 0);
+  while (heap_size > 0) {
+    const std::uint64_t top = heap[0];
+    const std::uint64_t last = heap[--heap_size];
+    if (heap_size > 0) sift_down(0, last);
+    const auto u = static_cast<std::uint32_t>(top);
+    if (mark[u] & kClosedBit) continue;  // a stale entry: u was expanded with a lower g
+    if (options.max_expansions != 0 && r.expansions == options.max_expansions) {
+      r.status = PlanStatus::budget_exhausted;
+      return r;
+    }
+    mark[u] = static_cast<std::uint16_t>(mark[u] | kClosedBit);
+    ++r.expansions;
+    if (u == goal) break;
+
+    const std::uint32_t gu = g[u];
+    auto relax = [&](std::uint32_t v, std::uint32_t step_cost, std::uint16_t dir) noexcept {
+      const std::uint32_t gv = gu + step_cost;
+      if (gv < gu) {
+        overflow = true;
+        return;
+      }
+      if ((mark[v] >> 4) == id && gv >= g[v]) return;
+      g[v] = gv;
+      mark[v] = static_cast<std::uint16_t>(open_mark | dir);
+      push(v, gv);
+    };
+    const std::uint32_t n = u - stride, so = u + stride, w = u - 1, e = u + 1;
+    const std::uint32_t cn = straight_[cells[n]], cs = straight_[cells[so]];
+    const std::uint32_t cw = straight_[cells[w]], ce = straight_[cells[e]];
+    if (cn) relax(n, cn, 0);
+    if (cs) relax(so, cs, 1);
+    if (cw) relax(w, cw, 2);
+    if (ce) relax(e, ce, 3);
+    if constexpr (Eight) {
+      if (cn && cw) {
+        if (const std::uint32_t c = diagonal_[cells[n - 1]]) relax(n - 1, c, 4);
+      }
+      if (cn && ce) {
+        if (const std::uint32_t c = diagonal_[cells[n + 1]]) relax(n + 1, c, 5);
+      }
+      if (cs && cw) {
+        if (const std::uint32_t c = diagonal_[cells[so - 1]]) relax(so - 1, c, 6);
+      }
+      if (cs && ce) {
+        if (const std::uint32_t c = diagonal_[cells[so + 1]]) relax(so + 1, c, 7);
+      }
+    }
+    if (overflow) {
+      r.status = PlanStatus::cost_overflow;
+      return r;
+    }
+  }
+  if ((mark[goal] >> 4) != id || (mark[goal] & kClosedBit) == 0) {
+    r.status = PlanStatus::no_path;
+    return r;
+  }
+
+  r.cost_units = g[goal];
+  std::uint32_t cells_on_path = 1;
+  for (std::uint32_t c = goal; c != start; c += offset[mark[c] & kDirMask]) ++cells_on_path;
+  r.path_cells = cells_on_path;
+  if (cells_on_path > path.capacity) {
+    r.status = PlanStatus::path_buffer_too_small;
+    return r;
+  }
+  std::uint32_t i = cells_on_path;
+  for (std::uint32_t c = goal;; c += offset[mark[c] & kDirMask]) {
+    path.data[--i] = grid.cell(c);
+    if (c == start) break;
+  }
+  path.size = cells_on_path;
+  r.status = PlanStatus::found;
+  return r;
+}
+
+}  // namespace fastnav::core

@@ -1,0 +1,148 @@
+// A tiny reference map whose answers were worked out by hand.
+#include <catch2/catch.hpp>
+
+#include <string_view>
+
+#include "fastnav/core/planner.hpp"
+
+using namespace fastnav::core;
+
+namespace {
+// '.' free, '@' lethal, '?' unknown, digits: cost level 16 * digit.
+template <std::int32_t W, std::int32_t H>
+void draw(Grid<W, H>& grid, std::initializer_list<std::string_view> rows) {
+  const auto h = static_cast<std::int32_t>(rows.size());
+  const auto w = static_cast<std::int32_t>(rows.begin()->size());
+  REQUIRE(grid.resize(w, h) == GridStatus::ok);
+  std::int32_t y = 0;
+  for (std::string_view row : rows) {
+    for (std::int32_t x = 0; x < w; ++x) {
+      const char ch = row[static_cast<std::size_t>(x)];
+      const Cost c = ch == '@' ? cost::lethal : ch == '?' ? cost::unknown : ch == '.' ? cost::free_space
+                                                                                     : static_cast<Cost>(16 * (ch - '0'));
+      grid.set({x, y}, c);
+    }
+    ++y;
+  }
+}
+
+Grid<16, 16> grid;
+FastAStar<16, 16> planner;
+PathBuffer<256> buffer;
+}  // namespace
+
+TEST_CASE("reference: open room, straight and diagonal") {
+  draw(grid, {"......", "......", "......", "......"});
+  PathSpan path = buffer.span();
+  PlanOptions o;
+  auto r = planner.plan(grid.view(), {0, 0}, {5, 3}, o, path);
+  REQUIRE(r.status == PlanStatus::found);
+  CHECK(r.cost_units == 3 * 577 + 2 * 408);  // 3 diagonals + 2 straight
+  CHECK(r.path_cells == 6);
+  REQUIRE(path.size == 6);
+  CHECK(path.data[0] == CellXY{0, 0});
+  CHECK(path.data[5] == CellXY{5, 3});
+  o.connectivity = Connectivity::four;
+  o.heuristic = Heuristic::manhattan;
+  r = planner.plan(grid.view(), {0, 0}, {5, 3}, o, path);
+  REQUIRE(r.status == PlanStatus::found);
+  CHECK(r.cost_units == 8 * 408);
+  CHECK(path.size == 9);
+}
+
+TEST_CASE("reference: a diagonal never cuts a blocked corner") {
+  draw(grid, {"..", "@.", ".."});
+  // from (0,0) to (0,2): around the wall through (1,1); (0,0)->(1,1) is allowed (both
+  // orthogonals (1,0) and (0,1)? (0,1) is blocked) -> not allowed: the path goes (0,0)(1,0)(1,1)(0,2)?
+  // (1,1)->(0,2) needs (0,1) too: blocked. So: (0,0)(1,0)(1,1)(1,2)(0,2) = 4 straight steps.
+  PathSpan path = buffer.span();
+  auto r = planner.plan(grid.view(), {0, 0}, {0, 2}, PlanOptions{}, path);
+  REQUIRE(r.status == PlanStatus::found);
+  CHECK(r.cost_units == 4 * 408);
+  REQUIRE(path.size == 5);
+  CHECK(path.data[1] == CellXY{1, 0});
+  CHECK(path.data[2] == CellXY{1, 1});
+  CHECK(path.data[3] == CellXY{1, 2});
+}
+
+TEST_CASE("reference: grey tiles are avoided when a detour is cheaper") {
+  draw(grid, {".....", ".111.", "..1..", "....."});
+  // Level 16 doubles the cost of entering: going over costs 2*408 per grey cell.
+  PathSpan path = buffer.span();
+  PlanOptions o;
+  o.connectivity = Connectivity::four;
+  auto r = planner.plan(grid.view(), {2, 0}, {2, 3}, o, path);
+  REQUIRE(r.status == PlanStatus::found);
+  // Straight down: (2,1) grey + (2,2) grey + (2,3) = 816+816+408 = 2040.
+  // Around: (2,0)->(3,0)->(4,0)->(4,1)->(4,2)->(4,3)->(3,3)->(2,3) = 7*408 = 2856. Straight wins.
+  CHECK(r.cost_units == 2040);
+  draw(grid, {".....", ".333.", "..3..", "....."});
+  // Level 48 costs 4x: straight = 1632+1632+408 = 3672 > 2856: the detour wins.
+  r = planner.plan(grid.view(), {2, 0}, {2, 3}, o, path);
+  REQUIRE(r.status == PlanStatus::found);
+  CHECK(r.cost_units == 2856);
+}
+
+TEST_CASE("reference: failures are answers") {
+  draw(grid, {"..@..", "..@..", "..@.."});
+  PathSpan path = buffer.span();
+  PlanOptions o;
+  CHECK(planner.plan(grid.view(), {0, 0}, {4, 2}, o, path).status == PlanStatus::no_path);
+  CHECK(path.size == 0);
+  CHECK(planner.plan(grid.view(), {2, 0}, {4, 2}, o, path).status == PlanStatus::start_blocked);
+  CHECK(planner.plan(grid.view(), {0, 0}, {2, 1}, o, path).status == PlanStatus::goal_blocked);
+  CHECK(planner.plan(grid.view(), {-1, 0}, {1, 1}, o, path).status == PlanStatus::start_outside);
+  CHECK(planner.plan(grid.view(), {0, 0}, {5, 0}, o, path).status == PlanStatus::goal_outside);
+  o.weight = -1.0F;
+  CHECK(planner.plan(grid.view(), {0, 0}, {1, 1}, o, path).status == PlanStatus::bad_options);
+}
+
+TEST_CASE("reference: unknown cells follow the options") {
+  draw(grid, {"..?..", "..?..", "..?.."});
+  PathSpan path = buffer.span();
+  PlanOptions o;
+  CHECK(planner.plan(grid.view(), {0, 1}, {4, 1}, o, path).status == PlanStatus::no_path);
+  o.unknown_as = cost::free_space;
+  auto r = planner.plan(grid.view(), {0, 1}, {4, 1}, o, path);
+  REQUIRE(r.status == PlanStatus::found);
+  CHECK(r.cost_units == 4 * 408);
+}
+
+TEST_CASE("reference: small buffers, budgets and start == goal") {
+  draw(grid, {"........"});
+  PathBuffer<3> small;
+  PathSpan path = small.span();
+  auto r = planner.plan(grid.view(), {0, 0}, {7, 0}, PlanOptions{}, path);
+  CHECK(r.status == PlanStatus::path_buffer_too_small);
+  CHECK(r.path_cells == 8);
+  CHECK(r.cost_units == 7 * 408);
+  CHECK(path.size == 0);
+  PlanOptions o;
+  o.max_expansions = 3;
+  path = buffer.span();
+  r = planner.plan(grid.view(), {0, 0}, {7, 0}, o, path);
+  CHECK(r.status == PlanStatus::budget_exhausted);
+  CHECK(r.expansions == 3);
+  r = planner.plan(grid.view(), {4, 0}, {4, 0}, PlanOptions{}, path);
+  REQUIRE(r.status == PlanStatus::found);
+  CHECK(r.cost_units == 0);
+  REQUIRE(path.size == 1);
+  CHECK(path.data[0] == CellXY{4, 0});
+}
+
+TEST_CASE("reference: a map larger than the planner is refused") {
+  static Grid<32, 32> big;
+  REQUIRE(big.resize(20, 20) == GridStatus::ok);
+  PathSpan path = buffer.span();
+  CHECK(planner.plan(big.view(), {0, 0}, {1, 1}, PlanOptions{}, path).status == PlanStatus::map_too_large);
+}
+
+TEST_CASE("reference: search ids wrap without stale markers") {
+  draw(grid, {"....", ".@@.", "...."});
+  PathSpan path = buffer.span();
+  for (int i = 0; i < 9000; ++i) {
+    auto r = planner.plan(grid.view(), {0, 0}, {3, 2}, PlanOptions{}, path);
+    REQUIRE(r.status == PlanStatus::found);
+    REQUIRE(r.cost_units == 408 * 3 + 577 * 0 + 408 * 2);
+  }
+}

@@ -1,0 +1,1 @@
+# Integration and conformance tests (the unit tests live beside their modules).
