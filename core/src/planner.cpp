@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "open_list.hpp"
+
 namespace fastnav::core {
 namespace {
 
@@ -119,83 +121,31 @@ PlanResult PlannerBase::search(const GridView& grid, std::uint32_t start, std::u
   const Cost* const cells = grid.cells;
   const auto stride = static_cast<std::uint32_t>(grid.stride());
   // Direction d: 0 N, 1 S, 2 W, 3 E, 4 NW, 5 NE, 6 SW, 7 SE. A cell's marker keeps the
-  // direction of the step that reached it; offset[d] undoes it.
-  const std::uint32_t offset[8] = {stride, 0U - stride, 1U, 0U - 1U, stride + 1U, stride - 1U, 1U - stride, 0U - stride - 1U};
+  // direction of the step that reached it; back[d] undoes it.
+  const std::uint32_t back[8] = {stride, 0U - stride, 1U, 0U - 1U, stride + 1U, stride - 1U, 1U - stride, 0U - stride - 1U};
+  // Row of a padded index without a division: exact while index * stride < 2^40.
+  const double inv_stride = (1.0 / stride) * (1.0 + 0x1p-40);
   const CellXY goal_xy = grid.cell(goal);
   const auto weight_q8 = static_cast<std::uint32_t>(options.weight * 256.0F);
   const std::uint16_t id = next_search_id();
-  const std::uint16_t open_mark = static_cast<std::uint16_t>(id << 4);
-
+  const auto open_mark = static_cast<std::uint16_t>(id << 4);
   std::uint32_t* const g = g_;
   std::uint16_t* const mark = mark_;
-  std::uint64_t* const heap = heap_;
-  std::size_t heap_size = 0;
+  detail::OpenList open(keys_, slots_, pos_);
 
-  auto f_of = [&](std::uint32_t cell, std::uint32_t gc) noexcept -> std::uint64_t {
-    const CellXY c = grid.cell(cell);
-    const std::uint64_t f = gc + ((H::h(abs_diff(c.x, goal_xy.x), abs_diff(c.y, goal_xy.y)) * weight_q8) >> 8);
-    return f < kNoCost ? f : kNoCost;
-  };
-  // Ties on f go to the larger g: on a tie the deeper cell is nearer the goal.
-  auto less = [g](std::uint64_t a, std::uint64_t b) noexcept {
-    const auto fa = static_cast<std::uint32_t>(a >> 32);
-    const auto fb = static_cast<std::uint32_t>(b >> 32);
-    return fa < fb || (fa == fb && g[static_cast<std::uint32_t>(a)] > g[static_cast<std::uint32_t>(b)]);
-  };
-  auto sift_up = [&](std::size_t i, std::uint64_t e) noexcept {
-    while (i > 0) {
-      const std::size_t p = (i - 1) / 2;
-      if (!less(e, heap[p])) break;
-      heap[i] = heap[p];
-      i = p;
-    }
-    heap[i] = e;
-  };
-  auto sift_down = [&](std::size_t i, std::uint64_t e) noexcept {
-    for (;;) {
-      std::size_t c = 2 * i + 1;
-      if (c >= heap_size) break;
-      if (c + 1 < heap_size && less(heap[c + 1], heap[c])) ++c;
-      if (!less(heap[c], e)) break;
-      heap[i] = heap[c];
-      i = c;
-    }
-    heap[i] = e;
-  };
-  // Lazy deletion leaves stale entries behind; when they fill the array, keep one entry per open cell.
-  auto compact = [&]() noexcept {
-    std::size_t kept = 0;
-    for (std::size_t i = 0; i < heap_size; ++i) {
-      const auto cell = static_cast<std::uint32_t>(heap[i]);
-      if ((mark[cell] & kClosedBit) == 0 && (heap[i] >> 32) == f_of(cell, g[cell])) {
-        mark[cell] = static_cast<std::uint16_t>(mark[cell] | kClosedBit);  // keep it once
-        heap[kept++] = heap[i];
-      }
-    }
-    heap_size = kept;
-    for (std::size_t i = 0; i < kept; ++i) {
-      const auto cell = static_cast<std::uint32_t>(heap[i]);
-      mark[cell] = static_cast<std::uint16_t>(mark[cell] & ~kClosedBit);
-    }
-    for (std::size_t i = kept / 2; i-- > 0;) sift_down(i, heap[i]);
-  };
-  bool overflow = false;
-  auto push = [&](std::uint32_t cell, std::uint32_t gc) noexcept {
-    if (heap_size == capacity_) compact();
-    const std::uint64_t f = f_of(cell, gc);
-    if (f == kNoCost) overflow = true;
-    sift_up(heap_size++, (f << 32) | cell);
+  // Key: f in the high half, ~g in the low half (ties on f go to the larger g).
+  auto key_of = [&](std::int32_t x, std::int32_t y, std::uint32_t gc) noexcept {
+    const std::uint64_t f = gc + ((H::h(abs_diff(x, goal_xy.x), abs_diff(y, goal_xy.y)) * weight_q8) >> 8);
+    return ((f < kNoCost ? f : kNoCost) << 32) | ~gc;
   };
 
   g[start] = 0;
   mark[start] = open_mark;
-  push(start, 0);
-  while (heap_size > 0) {
-    const std::uint64_t top = heap[0];
-    const std::uint64_t last = heap[--heap_size];
-    if (heap_size > 0) sift_down(0, last);
-    const auto u = static_cast<std::uint32_t>(top);
-    if (mark[u] & kClosedBit) continue;  // a stale entry: u was expanded with a lower g
+  const CellXY start_xy = grid.cell(start);
+  open.push(key_of(start_xy.x, start_xy.y, 0), start);
+  bool overflow = false;
+  while (!open.empty()) {
+    const std::uint32_t u = open.pop();
     if (options.max_expansions != 0 && r.expansions == options.max_expansions) {
       r.status = PlanStatus::budget_exhausted;
       return r;
@@ -205,36 +155,45 @@ PlanResult PlannerBase::search(const GridView& grid, std::uint32_t start, std::u
     if (u == goal) break;
 
     const std::uint32_t gu = g[u];
-    auto relax = [&](std::uint32_t v, std::uint32_t step_cost, std::uint16_t dir) noexcept {
+    const auto row = static_cast<std::uint32_t>(u * inv_stride);
+    const auto uy = static_cast<std::int32_t>(row) - 1;
+    const auto ux = static_cast<std::int32_t>(u - row * stride) - 1;
+    // Reached v from u with one step: keep it if it is new this search or cheaper than before;
+    // a closed cell reached more cheaply is reopened (the listing's "remove from closed").
+    auto relax = [&](std::uint32_t v, std::uint32_t step_cost, std::uint16_t dir, std::int32_t vx, std::int32_t vy)
+                     noexcept __attribute__((always_inline)) {
       const std::uint32_t gv = gu + step_cost;
-      if (gv < gu) {
-        overflow = true;
-        return;
-      }
-      if ((mark[v] >> 4) == id && gv >= g[v]) return;
+      overflow |= gv < gu;
+      const std::uint16_t mv = mark[v];
+      const bool seen = (mv >> 4) == id;
+      if (seen && gv >= g[v]) return;
       g[v] = gv;
       mark[v] = static_cast<std::uint16_t>(open_mark | dir);
-      push(v, gv);
+      if (seen && (mv & kClosedBit) == 0) {
+        open.decrease(key_of(vx, vy, gv), v);
+      } else {
+        open.push(key_of(vx, vy, gv), v);
+      }
     };
     const std::uint32_t n = u - stride, so = u + stride, w = u - 1, e = u + 1;
     const std::uint32_t cn = straight_[cells[n]], cs = straight_[cells[so]];
     const std::uint32_t cw = straight_[cells[w]], ce = straight_[cells[e]];
-    if (cn) relax(n, cn, 0);
-    if (cs) relax(so, cs, 1);
-    if (cw) relax(w, cw, 2);
-    if (ce) relax(e, ce, 3);
+    if (cn) relax(n, cn, 0, ux, uy - 1);
+    if (cs) relax(so, cs, 1, ux, uy + 1);
+    if (cw) relax(w, cw, 2, ux - 1, uy);
+    if (ce) relax(e, ce, 3, ux + 1, uy);
     if constexpr (Eight) {
       if (cn && cw) {
-        if (const std::uint32_t c = diagonal_[cells[n - 1]]) relax(n - 1, c, 4);
+        if (const std::uint32_t c = diagonal_[cells[n - 1]]) relax(n - 1, c, 4, ux - 1, uy - 1);
       }
       if (cn && ce) {
-        if (const std::uint32_t c = diagonal_[cells[n + 1]]) relax(n + 1, c, 5);
+        if (const std::uint32_t c = diagonal_[cells[n + 1]]) relax(n + 1, c, 5, ux + 1, uy - 1);
       }
       if (cs && cw) {
-        if (const std::uint32_t c = diagonal_[cells[so - 1]]) relax(so - 1, c, 6);
+        if (const std::uint32_t c = diagonal_[cells[so - 1]]) relax(so - 1, c, 6, ux - 1, uy + 1);
       }
       if (cs && ce) {
-        if (const std::uint32_t c = diagonal_[cells[so + 1]]) relax(so + 1, c, 7);
+        if (const std::uint32_t c = diagonal_[cells[so + 1]]) relax(so + 1, c, 7, ux + 1, uy + 1);
       }
     }
     if (overflow) {
@@ -249,14 +208,14 @@ PlanResult PlannerBase::search(const GridView& grid, std::uint32_t start, std::u
 
   r.cost_units = g[goal];
   std::uint32_t cells_on_path = 1;
-  for (std::uint32_t c = goal; c != start; c += offset[mark[c] & kDirMask]) ++cells_on_path;
+  for (std::uint32_t c = goal; c != start; c += back[mark[c] & kDirMask]) ++cells_on_path;
   r.path_cells = cells_on_path;
   if (cells_on_path > path.capacity) {
     r.status = PlanStatus::path_buffer_too_small;
     return r;
   }
   std::uint32_t i = cells_on_path;
-  for (std::uint32_t c = goal;; c += offset[mark[c] & kDirMask]) {
+  for (std::uint32_t c = goal;; c += back[mark[c] & kDirMask]) {
     path.data[--i] = grid.cell(c);
     if (c == start) break;
   }

@@ -1,6 +1,7 @@
 #pragma once
 // The fast A*: a fixed-memory, allocation-free grid planner (the paper's "fast" A*, made exact).
-//  - open list: a binary heap keyed on f, ties broken toward larger g;
+//  - open list: an indexed 4-ary heap keyed on f, ties broken toward larger g, with a front
+//    slot that lets a successor continuing with the same f skip the heap (core/src/open_list.hpp);
 //  - marker arrays give O(1) open/closed tests; a per-search id invalidates them lazily, so a
 //    new search never clears them (they are cleared once every 4095 searches, when the id wraps);
 //  - 4- or 8-connectivity; a diagonal step needs both orthogonal neighbours traversable;
@@ -107,12 +108,13 @@ class PlannerBase {
 
   /// Padded cells (map cells plus a one-cell border) this planner can search.
   std::size_t capacity_cells() const noexcept { return capacity_; }
-  /// Planner bytes per padded cell: g (4), marker (2), open-list entry (8).
-  static constexpr std::size_t bytes_per_cell = sizeof(std::uint32_t) + sizeof(std::uint16_t) + sizeof(std::uint64_t);
+  /// Planner bytes per padded cell: g (4), marker (2), open-list key (8), slot cell (4), slot index (4).
+  static constexpr std::size_t bytes_per_cell = 4 + 2 + 8 + 4 + 4;
 
  protected:
-  PlannerBase(std::uint32_t* g, std::uint16_t* mark, std::uint64_t* heap, std::size_t capacity) noexcept
-      : g_(g), mark_(mark), heap_(heap), capacity_(capacity) {}
+  PlannerBase(std::uint32_t* g, std::uint16_t* mark, std::uint64_t* keys, std::uint32_t* slots, std::uint32_t* pos,
+              std::size_t capacity) noexcept
+      : g_(g), mark_(mark), keys_(keys), slots_(slots), pos_(pos), capacity_(capacity) {}
   ~PlannerBase() = default;
 
  private:
@@ -123,7 +125,9 @@ class PlannerBase {
 
   std::uint32_t* g_;
   std::uint16_t* mark_;   // (search id << 4) | closed << 3 | direction from the parent
-  std::uint64_t* heap_;   // (f << 32) | cell index
+  std::uint64_t* keys_;   // open list: key of each heap slot
+  std::uint32_t* slots_;  // open list: cell of each heap slot
+  std::uint32_t* pos_;    // open list: heap slot of each open cell
   std::size_t capacity_;
   std::uint16_t search_id_ = 0;
   Cost unknown_as_ = cost::lethal;
@@ -138,7 +142,9 @@ template <std::size_t Cells>
 struct PlannerStorage {
   std::array<std::uint32_t, Cells> g{};
   std::array<std::uint16_t, Cells> mark{};
-  std::array<std::uint64_t, Cells> heap{};
+  std::array<std::uint64_t, Cells> keys{};
+  std::array<std::uint32_t, Cells> slots{};
+  std::array<std::uint32_t, Cells> pos{};
 };
 }  // namespace detail
 
@@ -150,7 +156,7 @@ class FastAStar final : private detail::PlannerStorage<Grid<MaxWidth, MaxHeight>
 
  public:
   static constexpr std::size_t capacity = Grid<MaxWidth, MaxHeight>::capacity_padded;
-  FastAStar() noexcept : Storage(), PlannerBase(Storage::g.data(), Storage::mark.data(), Storage::heap.data(), capacity) {}
+  FastAStar() noexcept : Storage(), PlannerBase(Storage::g.data(), Storage::mark.data(), Storage::keys.data(), Storage::slots.data(), Storage::pos.data(), capacity) {}
 };
 
 }  // namespace fastnav::core

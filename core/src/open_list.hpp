@@ -1,0 +1,134 @@
+#pragma once
+// The fast A*'s open list: an indexed 4-ary min-heap with decrease-key, plus a one-entry front
+// slot. Keys are (f << 32) | ~g, so one integer compare orders by f and breaks ties toward the
+// larger g. The front slot always holds a key no greater than any in the heap: the common grid
+// case -- a successor that goes on toward the goal with the same f -- is expanded next without
+// touching the heap. Storage is the caller's; allocates nothing.
+#include <cstddef>
+#include <cstdint>
+
+namespace fastnav::core::detail {
+
+class OpenList {
+ public:
+  static constexpr std::size_t arity = 4;
+  static constexpr std::uint32_t in_front = 0xFFFFFFFFU;  // pos_ value of the front slot's cell
+
+  /// keys and cells: one slot per open cell; pos: one per cell (the slot of an open cell).
+  OpenList(std::uint64_t* keys, std::uint32_t* cells, std::uint32_t* pos) noexcept
+      : keys_(keys), cells_(cells), pos_(pos) {}
+
+  bool empty() const noexcept { return !has_front_ && size_ == 0; }
+
+  /// Adds a cell that is not in the list. O(log n).
+  void push(std::uint64_t key, std::uint32_t cell) noexcept {
+    if (has_front_) {
+      if (key < front_key_) {
+        sift_up(size_++, front_key_, front_cell_);
+        set_front(key, cell);
+      } else {
+        sift_up(size_++, key, cell);
+      }
+    } else if (size_ == 0 || key <= keys_[0]) {
+      set_front(key, cell);
+    } else {
+      sift_up(size_++, key, cell);
+    }
+  }
+
+  /// Lowers the key of a cell that is in the list. O(log n).
+  void decrease(std::uint64_t key, std::uint32_t cell) noexcept {
+    const std::uint32_t slot = pos_[cell];
+    if (slot == in_front) {
+      front_key_ = key;
+    } else if (has_front_ && key < front_key_) {
+      remove_slot(slot);
+      sift_up(size_++, front_key_, front_cell_);
+      set_front(key, cell);
+    } else {
+      sift_up(slot, key, cell);
+    }
+  }
+
+  /// Removes and returns the cell with the least key. O(1) from the front slot, else O(log n).
+  std::uint32_t pop() noexcept {
+    if (has_front_) {
+      has_front_ = false;
+      return front_cell_;
+    }
+    const std::uint32_t top = cells_[0];
+    if (--size_ > 0) sift_down(0, keys_[size_], cells_[size_]);
+    return top;
+  }
+
+ private:
+  void set_front(std::uint64_t key, std::uint32_t cell) noexcept {
+    front_key_ = key;
+    front_cell_ = cell;
+    has_front_ = true;
+    pos_[cell] = in_front;
+  }
+  void place(std::size_t i, std::uint64_t key, std::uint32_t cell) noexcept {
+    keys_[i] = key;
+    cells_[i] = cell;
+    pos_[cell] = static_cast<std::uint32_t>(i);
+  }
+  void remove_slot(std::size_t i) noexcept {
+    --size_;
+    if (i == size_) return;
+    const std::uint64_t k = keys_[size_];
+    const std::uint32_t c = cells_[size_];
+    if (i > 0 && k < keys_[(i - 1) / arity]) {
+      sift_up(i, k, c);
+    } else {
+      sift_down(i, k, c);
+    }
+  }
+  void sift_up(std::size_t i, std::uint64_t key, std::uint32_t cell) noexcept {
+    while (i > 0) {
+      const std::size_t p = (i - 1) / arity;
+      if (key >= keys_[p]) break;
+      place(i, keys_[p], cells_[p]);
+      i = p;
+    }
+    place(i, key, cell);
+  }
+  void sift_down(std::size_t i, std::uint64_t key, std::uint32_t cell) noexcept {
+    for (;;) {
+      const std::size_t first = arity * i + 1;
+      if (first >= size_) break;
+      std::size_t best = first;
+      std::uint64_t best_key = keys_[first];
+      if (first + arity <= size_) {  // a full family: a branch-free tournament
+        // Index arithmetic instead of ?: so the compiler cannot turn the picks into branches.
+        const std::size_t a = first + static_cast<std::size_t>(keys_[first + 1] < keys_[first]);
+        const std::size_t b = first + 2 + static_cast<std::size_t>(keys_[first + 3] < keys_[first + 2]);
+        const std::uint64_t ka = keys_[a];
+        const std::uint64_t kb = keys_[b];
+        std::uint64_t pick_b = 0 - static_cast<std::uint64_t>(kb < ka);
+        asm("" : "+r"(pick_b));  // an opaque mask: the compiler must not turn the pick into a branch
+        best = a ^ ((a ^ b) & static_cast<std::size_t>(pick_b));
+        best_key = ka ^ ((ka ^ kb) & pick_b);
+      } else {
+        for (std::size_t c = first + 1; c < size_; ++c) {
+          best = keys_[c] < best_key ? c : best;
+          best_key = keys_[best];
+        }
+      }
+      if (best_key >= key) break;
+      place(i, best_key, cells_[best]);
+      i = best;
+    }
+    place(i, key, cell);
+  }
+
+  std::uint64_t* keys_;
+  std::uint32_t* cells_;
+  std::uint32_t* pos_;
+  std::size_t size_ = 0;
+  std::uint64_t front_key_ = 0;
+  std::uint32_t front_cell_ = 0;
+  bool has_front_ = false;
+};
+
+}  // namespace fastnav::core::detail
