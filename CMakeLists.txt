@@ -20,12 +20,15 @@ include(FastnavSanitizers)
 
 set(FASTNAV_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ data folder (Moving AI maps, protocol recordings)")
 
+if(FASTNAV_BUILD_TESTS)
+  enable_testing()  # before the subdirectories, so the tests beside each module are registered
+endif()
+
 add_subdirectory(core)
 if(FASTNAV_BUILD_HOST)
   add_subdirectory(app)
   add_subdirectory(targets/linux_pc)
 endif()
 if(FASTNAV_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()

@@ -44,6 +44,48 @@ constexpr std::uint32_t abs_diff(std::int32_t a, std::int32_t b) noexcept {
   return a > b ? static_cast<std::uint32_t>(a - b) : static_cast<std::uint32_t>(b - a);
 }
 
+// Open-list key: f in the high half, ~g in the low half, so ties on f go to the larger g.
+template <class H>
+[[gnu::always_inline]] inline std::uint64_t key_of(std::int32_t x, std::int32_t y, std::uint32_t g, CellXY goal,
+                                                   std::uint32_t weight_q8) noexcept {
+  const std::uint64_t f = g + ((H::h(abs_diff(x, goal.x), abs_diff(y, goal.y)) * weight_q8) >> 8);
+  return ((f < kNoCost ? f : kNoCost) << 32) | ~g;
+}
+
+// One step from the cell being expanded to a neighbour v: keep v if it is new this search or
+// cheaper than before; a closed cell reached more cheaply is reopened (the textbook listing's
+// "remove n' from closed and add it to open").
+template <class H>
+struct Relax {
+  std::uint32_t* g;
+  std::uint16_t* mark;
+  detail::OpenList& open;
+  std::uint16_t id;
+  CellXY goal;
+  std::uint32_t weight_q8;
+  std::uint32_t g_from = 0;
+  bool overflow = false;
+
+  void from(std::uint32_t g_expanded) noexcept { g_from = g_expanded; }
+
+  [[gnu::always_inline]] inline void operator()(std::uint32_t v, std::uint32_t step_cost, std::uint16_t dir,
+                                                std::int32_t vx, std::int32_t vy) noexcept {
+    const std::uint32_t gv = g_from + step_cost;
+    overflow |= gv < g_from;
+    const std::uint16_t mv = mark[v];
+    const bool seen = (mv >> 4) == id;
+    if (seen && gv >= g[v]) return;
+    g[v] = gv;
+    mark[v] = static_cast<std::uint16_t>((id << 4) | dir);
+    const std::uint64_t key = key_of<H>(vx, vy, gv, goal, weight_q8);
+    if (seen && (mv & kClosedBit) == 0) {
+      open.decrease(key, v);
+    } else {
+      open.push(key, v);
+    }
+  }
+};
+
 }  // namespace
 
 const char* to_string(PlanStatus s) noexcept {
@@ -133,17 +175,11 @@ PlanResult PlannerBase::search(const GridView& grid, std::uint32_t start, std::u
   std::uint16_t* const mark = mark_;
   detail::OpenList open(keys_, slots_, pos_);
 
-  // Key: f in the high half, ~g in the low half (ties on f go to the larger g).
-  auto key_of = [&](std::int32_t x, std::int32_t y, std::uint32_t gc) noexcept {
-    const std::uint64_t f = gc + ((H::h(abs_diff(x, goal_xy.x), abs_diff(y, goal_xy.y)) * weight_q8) >> 8);
-    return ((f < kNoCost ? f : kNoCost) << 32) | ~gc;
-  };
-
   g[start] = 0;
   mark[start] = open_mark;
   const CellXY start_xy = grid.cell(start);
-  open.push(key_of(start_xy.x, start_xy.y, 0), start);
-  bool overflow = false;
+  open.push(key_of<H>(start_xy.x, start_xy.y, 0, goal_xy, weight_q8), start);
+  Relax<H> relax{g, mark, open, id, goal_xy, weight_q8};
   while (!open.empty()) {
     const std::uint32_t u = open.pop();
     if (options.max_expansions != 0 && r.expansions == options.max_expansions) {
@@ -158,23 +194,7 @@ PlanResult PlannerBase::search(const GridView& grid, std::uint32_t start, std::u
     const auto row = static_cast<std::uint32_t>(u * inv_stride);
     const auto uy = static_cast<std::int32_t>(row) - 1;
     const auto ux = static_cast<std::int32_t>(u - row * stride) - 1;
-    // Reached v from u with one step: keep it if it is new this search or cheaper than before;
-    // a closed cell reached more cheaply is reopened (the listing's "remove from closed").
-    auto relax = [&](std::uint32_t v, std::uint32_t step_cost, std::uint16_t dir, std::int32_t vx, std::int32_t vy)
-                     noexcept __attribute__((always_inline)) {
-      const std::uint32_t gv = gu + step_cost;
-      overflow |= gv < gu;
-      const std::uint16_t mv = mark[v];
-      const bool seen = (mv >> 4) == id;
-      if (seen && gv >= g[v]) return;
-      g[v] = gv;
-      mark[v] = static_cast<std::uint16_t>(open_mark | dir);
-      if (seen && (mv & kClosedBit) == 0) {
-        open.decrease(key_of(vx, vy, gv), v);
-      } else {
-        open.push(key_of(vx, vy, gv), v);
-      }
-    };
+    relax.from(gu);
     const std::uint32_t n = u - stride, so = u + stride, w = u - 1, e = u + 1;
     const std::uint32_t cn = straight_[cells[n]], cs = straight_[cells[so]];
     const std::uint32_t cw = straight_[cells[w]], ce = straight_[cells[e]];
@@ -196,7 +216,7 @@ PlanResult PlannerBase::search(const GridView& grid, std::uint32_t start, std::u
         if (const std::uint32_t c = diagonal_[cells[so + 1]]) relax(so + 1, c, 7, ux + 1, uy + 1);
       }
     }
-    if (overflow) {
+    if (relax.overflow) {
       r.status = PlanStatus::cost_overflow;
       return r;
     }

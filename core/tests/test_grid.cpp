@@ -50,13 +50,13 @@ TEST_CASE("grid set and at stay inside the map") {
 }
 
 TEST_CASE("step costs grow with the cost level and block sentinels") {
-  CHECK(step::enter_cost(step::straight, cost::free_space) == 408U);
-  CHECK(step::enter_cost(step::diagonal, cost::free_space) == 577U);
-  CHECK(step::enter_cost(step::straight, 16) == 816U);
+  CHECK(step::enter_cost(step::straight, cost::free_space) == 985U);
+  CHECK(step::enter_cost(step::diagonal, cost::free_space) == 1393U);
+  CHECK(step::enter_cost(step::straight, 16) == 1970U);
   CHECK(step::enter_cost(step::straight, cost::max_level) > step::enter_cost(step::straight, 100));
   CHECK(step::enter_cost(step::straight, cost::inscribed) == step::blocked);
   CHECK(step::enter_cost(step::straight, cost::lethal) == step::blocked);
   CHECK(step::enter_cost(step::straight, cost::unknown) == step::blocked);
-  CHECK(step::enter_cost(step::straight, cost::unknown, cost::free_space) == 408U);
-  CHECK(step::enter_cost(step::straight, cost::unknown, 32) == 1224U);
+  CHECK(step::enter_cost(step::straight, cost::unknown, cost::free_space) == 985U);
+  CHECK(step::enter_cost(step::straight, cost::unknown, 32) == 2955U);
 }

@@ -8,6 +8,13 @@
 using namespace fastnav::core;
 
 namespace {
+constexpr std::uint32_t S = step::straight;  // a free straight step
+constexpr std::uint32_t D = step::diagonal;  // a free diagonal step
+// Entering a level-v cell with a straight step.
+constexpr std::uint32_t level(Cost v) { return step::enter_cost(S, v); }
+}  // namespace
+
+namespace {
 // '.' free, '@' lethal, '?' unknown, digits: cost level 16 * digit.
 template <std::int32_t W, std::int32_t H>
 void draw(Grid<W, H>& grid, std::initializer_list<std::string_view> rows) {
@@ -37,7 +44,7 @@ TEST_CASE("reference: open room, straight and diagonal") {
   PlanOptions o;
   auto r = planner.plan(grid.view(), {0, 0}, {5, 3}, o, path);
   REQUIRE(r.status == PlanStatus::found);
-  CHECK(r.cost_units == 3 * 577 + 2 * 408);  // 3 diagonals + 2 straight
+  CHECK(r.cost_units == 3 * D + 2 * S);  // 3 diagonals + 2 straight
   CHECK(r.path_cells == 6);
   REQUIRE(path.size == 6);
   CHECK(path.data[0] == CellXY{0, 0});
@@ -46,7 +53,7 @@ TEST_CASE("reference: open room, straight and diagonal") {
   o.heuristic = Heuristic::manhattan;
   r = planner.plan(grid.view(), {0, 0}, {5, 3}, o, path);
   REQUIRE(r.status == PlanStatus::found);
-  CHECK(r.cost_units == 8 * 408);
+  CHECK(r.cost_units == 8 * S);
   CHECK(path.size == 9);
 }
 
@@ -58,7 +65,7 @@ TEST_CASE("reference: a diagonal never cuts a blocked corner") {
   PathSpan path = buffer.span();
   auto r = planner.plan(grid.view(), {0, 0}, {0, 2}, PlanOptions{}, path);
   REQUIRE(r.status == PlanStatus::found);
-  CHECK(r.cost_units == 4 * 408);
+  CHECK(r.cost_units == 4 * S);
   REQUIRE(path.size == 5);
   CHECK(path.data[1] == CellXY{1, 0});
   CHECK(path.data[2] == CellXY{1, 1});
@@ -73,14 +80,14 @@ TEST_CASE("reference: grey tiles are avoided when a detour is cheaper") {
   o.connectivity = Connectivity::four;
   auto r = planner.plan(grid.view(), {2, 0}, {2, 3}, o, path);
   REQUIRE(r.status == PlanStatus::found);
-  // Straight down: (2,1) grey + (2,2) grey + (2,3) = 816+816+408 = 2040.
-  // Around: (2,0)->(3,0)->(4,0)->(4,1)->(4,2)->(4,3)->(3,3)->(2,3) = 7*408 = 2856. Straight wins.
-  CHECK(r.cost_units == 2040);
+  // Straight down: (2,1) grey + (2,2) grey + (2,3) = 2 * 2S + S = 5S.
+  // Around: (2,0)->(3,0)->(4,0)->(4,1)->(4,2)->(4,3)->(3,3)->(2,3) = 7S. Straight wins.
+  CHECK(r.cost_units == 2 * level(16) + S);
   draw(grid, {".....", ".333.", "..3..", "....."});
-  // Level 48 costs 4x: straight = 1632+1632+408 = 3672 > 2856: the detour wins.
+  // Level 48 costs 4x: straight = 4S + 4S + S = 9S > 7S: the detour wins.
   r = planner.plan(grid.view(), {2, 0}, {2, 3}, o, path);
   REQUIRE(r.status == PlanStatus::found);
-  CHECK(r.cost_units == 2856);
+  CHECK(r.cost_units == 7 * S);
 }
 
 TEST_CASE("reference: failures are answers") {
@@ -105,7 +112,7 @@ TEST_CASE("reference: unknown cells follow the options") {
   o.unknown_as = cost::free_space;
   auto r = planner.plan(grid.view(), {0, 1}, {4, 1}, o, path);
   REQUIRE(r.status == PlanStatus::found);
-  CHECK(r.cost_units == 4 * 408);
+  CHECK(r.cost_units == 4 * S);
 }
 
 TEST_CASE("reference: small buffers, budgets and start == goal") {
@@ -115,7 +122,7 @@ TEST_CASE("reference: small buffers, budgets and start == goal") {
   auto r = planner.plan(grid.view(), {0, 0}, {7, 0}, PlanOptions{}, path);
   CHECK(r.status == PlanStatus::path_buffer_too_small);
   CHECK(r.path_cells == 8);
-  CHECK(r.cost_units == 7 * 408);
+  CHECK(r.cost_units == 7 * S);
   CHECK(path.size == 0);
   PlanOptions o;
   o.max_expansions = 3;
@@ -143,6 +150,6 @@ TEST_CASE("reference: search ids wrap without stale markers") {
   for (int i = 0; i < 9000; ++i) {
     auto r = planner.plan(grid.view(), {0, 0}, {3, 2}, PlanOptions{}, path);
     REQUIRE(r.status == PlanStatus::found);
-    REQUIRE(r.cost_units == 408 * 3 + 577 * 0 + 408 * 2);
+    REQUIRE(r.cost_units == 5 * S);
   }
 }

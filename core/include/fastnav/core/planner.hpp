@@ -9,7 +9,7 @@
 //    (w = 0 is Dijkstra, w = 1 A*, w > 1 weighted A*); closed cells are reopened when a cheaper
 //    route reaches them, so every admissible heuristic gives the optimal cost at w = 1 and a cost
 //    within w x optimal at w > 1.
-// Costs are integers (core/cost.hpp): a straight free step is 408 units, a diagonal 577.
+// Costs are integers (core/cost.hpp): a straight free step is 985 units, a diagonal 1393.
 #include <array>
 #include <cstddef>
 #include <cstdint>

@@ -1,0 +1,17 @@
+# The `fastnav` command-line tool's commands; targets/linux_pc holds its main().
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+add_library(fastnav_cli STATIC
+  src/cli.cpp
+  src/names.cpp
+  src/stats.cpp
+  src/workspace.cpp
+  src/cmd_scen.cpp
+  src/cmd_bench.cpp
+  src/cmd_demo.cpp)
+add_library(fastnav::cli ALIAS fastnav_cli)
+target_include_directories(fastnav_cli PUBLIC include PRIVATE src)
+target_compile_definitions(fastnav_cli PRIVATE FASTNAV_DEFAULT_DATA_DIR="${FASTNAV_SHARED_DIR}/movingai")
+target_link_libraries(fastnav_cli
+  PUBLIC fastnav::core
+  PRIVATE fastnav::maps fastnav::peers CLI11::CLI11 nlohmann_json::nlohmann_json fastnav_warnings)

@@ -1,0 +1,34 @@
+#pragma once
+// The tool's commands; cli.cpp parses the command line into these arguments.
+#include <string>
+
+#include "fastnav/core/planner.hpp"
+
+namespace fastnav::cli {
+
+struct ScenArgs {
+  std::string map, scen;
+  core::Heuristic heuristic = core::Heuristic::octile;
+  double weight = 1.0;
+  bool json = false;
+};
+int scen_command(const ScenArgs& args);
+
+struct BenchArgs {
+  std::string map, scen;
+  core::Heuristic heuristic = core::Heuristic::octile;
+  double weight = 1.0;
+  bool json = false;
+  double textbook_budget_s = 20.0;  ///< wall time the textbook A* may take in all
+  std::size_t textbook_max = 400;   ///< at most this many textbook queries
+  bool no_boost = false;
+};
+int bench_command(const BenchArgs& args);
+
+struct DemoArgs {
+  std::string data_dir;
+  double textbook_budget_s = 10.0;
+};
+int demo_command(const DemoArgs& args);
+
+}  // namespace fastnav::cli

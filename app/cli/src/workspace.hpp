@@ -1,0 +1,57 @@
+#pragma once
+// What the scen, bench and demo commands share: a loaded map and scenario, the core grid and
+// planner sized for any Moving AI map, and the check of a cost against a published optimum.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fastnav/core/planner.hpp"
+#include "fastnav/maps/movingai.hpp"
+#include "stats.hpp"
+
+namespace fastnav::cli {
+
+inline constexpr std::int32_t kMaxMapSide = 1024;
+using WorkGrid = core::Grid<kMaxMapSide, kMaxMapSide>;
+using WorkPlanner = core::FastAStar<kMaxMapSide, kMaxMapSide>;
+
+struct Workspace {
+  maps::GridMap map;
+  maps::Scenario scenario;
+  std::unique_ptr<WorkGrid> grid = std::make_unique<WorkGrid>();
+  std::unique_ptr<WorkPlanner> planner = std::make_unique<WorkPlanner>();
+  std::vector<core::CellXY> path_cells;
+
+  /// Loads both files and checks that the scenario was made for a map of this size.
+  /// Returns an empty string on success, else the error to print.
+  std::string load(const std::string& map_path, const std::string& scen_path);
+
+  struct Timed {
+    core::PlanResult result;
+    double micros = 0;
+  };
+  /// One fast A* query, timed around the plan() call only.
+  Timed plan(const maps::ScenarioQuery& q, const core::PlanOptions& options);
+};
+
+/// What a cost may be, given the heuristic and weight: exact (admissible, w <= 1 treated as
+/// exact only at w == 1 or w == 0), bounded (admissible, w > 1: at most w x optimal), or only
+/// no better than optimal (inadmissible heuristics).
+enum class Guarantee { exact, bounded, lower_bound_only };
+Guarantee guarantee_for(const core::PlanOptions& options);
+/// True when `cost` is what the guarantee allows against the query's published optimum.
+bool cost_ok(const maps::ScenarioQuery& q, double cost, Guarantee g, double weight);
+
+const char* to_string(Guarantee g);
+
+/// The outcome of every query of the loaded scenario (fastnav scen, fastnav demo).
+struct ScenReport {
+  std::size_t queries = 0, found = 0, mismatches = 0;
+  Guarantee guarantee = Guarantee::exact;
+  double max_abs_error = 0;
+  Summary micros, expansions, suboptimality;
+};
+/// Plans every query once and checks each cost; prints the first mismatches to stderr.
+ScenReport run_scenario(Workspace& ws, const core::PlanOptions& options);
+
+}  // namespace fastnav::cli
