@@ -1,9 +1,48 @@
 # Unit tests beside the module they test (PX4 style).
 find_package(Catch2 2 REQUIRED)
-add_executable(core_tests
-  main.cpp
-  test_grid.cpp
-  test_planner_reference.cpp)
-target_link_libraries(core_tests PRIVATE fastnav::core Catch2::Catch2 fastnav_warnings)
 include(Catch)
+
+# Catch2's main, compiled once for every core test executable.
+add_library(fastnav_core_test_main OBJECT main.cpp)
+target_link_libraries(fastnav_core_test_main PUBLIC Catch2::Catch2)
+
+add_executable(core_tests
+  test_grid.cpp
+  test_planner_reference.cpp
+  test_planner_property.cpp)
+target_link_libraries(core_tests PRIVATE fastnav_core_test_main fastnav::core Catch2::Catch2 fastnav_warnings)
 catch_discover_tests(core_tests TEST_PREFIX "core: ")
+
+# The no-allocation proof: its own executable, because it replaces the global operator new and
+# delete and wraps the C allocator. The wrap is a link option of this executable only, never of
+# the core library (whose objects are linked in here, so their allocator calls are wrapped too).
+add_executable(core_alloc_tests
+  test_no_alloc.cpp
+  alloc_counter.cpp)
+target_link_libraries(core_alloc_tests PRIVATE fastnav_core_test_main fastnav::core Catch2::Catch2 fastnav_warnings)
+target_link_options(core_alloc_tests PRIVATE
+  "LINKER:--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free,--wrap=aligned_alloc,--wrap=posix_memalign")
+catch_discover_tests(core_alloc_tests TEST_PREFIX "core: ")
+
+# The core's compile flags. At configure time: fastnav_core must carry -fno-exceptions and
+# -fno-rtti. At test time: with exactly those options, a throw, a typeid and a dynamic_cast
+# fail to compile (WILL_FAIL), while a control file using the core's headers compiles.
+get_target_property(_core_options fastnav_core COMPILE_OPTIONS)
+foreach(_flag IN ITEMS -fno-exceptions -fno-rtti)
+  if(NOT "${_core_options}" MATCHES "(^|;|:)${_flag}($|;|>)")
+    message(FATAL_ERROR "fastnav_core must be compiled with ${_flag} (its COMPILE_OPTIONS are: ${_core_options})")
+  endif()
+endforeach()
+set(_core_compile
+  ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only
+  "$<TARGET_PROPERTY:fastnav_core,COMPILE_OPTIONS>"
+  "-I$<JOIN:$<TARGET_PROPERTY:fastnav_core,INCLUDE_DIRECTORIES>,$<SEMICOLON>-I>")
+foreach(_check IN ITEMS throw typeid dynamic_cast)
+  add_test(NAME "core: compile flags: ${_check} does not compile with the core's flags"
+    COMMAND ${_core_compile} ${CMAKE_CURRENT_SOURCE_DIR}/compile_checks/uses_${_check}.cpp
+    COMMAND_EXPAND_LISTS)
+  set_tests_properties("core: compile flags: ${_check} does not compile with the core's flags" PROPERTIES WILL_FAIL TRUE)
+endforeach()
+add_test(NAME "core: compile flags: the core's headers compile with the core's flags (control)"
+  COMMAND ${_core_compile} ${CMAKE_CURRENT_SOURCE_DIR}/compile_checks/clean.cpp
+  COMMAND_EXPAND_LISTS)

@@ -42,7 +42,9 @@ Guarantee guarantee_for(const core::PlanOptions& o) {
 }
 
 bool cost_ok(const maps::ScenarioQuery& q, double cost, Guarantee g, double weight) {
-  const double tol = maps::scen_tolerance(q);
+  // The published rounding, plus the planner's own metric: its diagonal, 1393/985, is 2.6e-7
+  // (relative) short of sqrt(2).
+  const double tol = maps::scen_tolerance(q) + core::step::diagonal_relative_error * q.optimal;
   if (cost < q.optimal - tol) return false;
   switch (g) {
     case Guarantee::exact: return cost <= q.optimal + tol;

@@ -1,0 +1,7 @@
+// Must NOT compile with the core's flags (-fno-rtti): a CTest case expects the failure.
+struct Base {
+  virtual ~Base() = default;
+};
+struct Derived : Base {};
+
+bool is_derived(const Base* b) { return dynamic_cast<const Derived*>(b) != nullptr; }

@@ -1,0 +1,258 @@
+// Proof that the core allocates nothing: every path through plan() (each heuristic and
+// connectivity, found, no_path, every error status, the search-id wraparound, the step-table
+// rebuild) runs with heap counting on and must count zero operator new/delete and zero
+// malloc/calloc/realloc/free calls. A positive control shows that the counter does count.
+// Nothing inside a counted region may allocate itself: no Catch2 macro, no std::string;
+// outcomes are stored in static arrays and checked after counting stops.
+#include <catch2/catch.hpp>
+
+#include <array>
+#include <cstdint>
+#include <cstdlib>
+#include <limits>
+#include <memory>
+#include <new>
+#include <vector>
+
+#include "alloc_counter.hpp"
+#include "fastnav/core/planner.hpp"
+
+using namespace fastnav::core;
+using fastnav::test::AllocCounts;
+using fastnav::test::start_counting;
+using fastnav::test::stop_counting;
+
+namespace {
+
+// Static storage, constructed before main (and before any counting).
+Grid<48, 48> grid;
+FastAStar<48, 48> planner;
+PathBuffer<48 * 48> buffer;
+PathBuffer<2> tiny_buffer;
+PathBuffer<160 * 160> long_buffer;
+Grid<64, 64> too_large_grid;               // a map the 48x48 planner must refuse
+Grid<160, 160> saturating_grid;            // big enough for squared Euclidean x 255 to pass 2^32 - 1 in f
+FastAStar<160, 160> saturating_planner;
+
+struct Outcome {
+  const char* what = nullptr;
+  PlanStatus want = PlanStatus::found;
+  PlanStatus got = PlanStatus::found;
+  std::uint32_t cost_units = 0;
+};
+std::array<Outcome, 256> outcomes;
+std::size_t outcome_count = 0;
+
+void record(const char* what, PlanStatus want, const PlanResult& r) noexcept {
+  if (outcome_count < outcomes.size()) outcomes[outcome_count] = Outcome{what, want, r.status, r.cost_units};
+  ++outcome_count;
+}
+
+constexpr std::array<Connectivity, 2> kConnectivities{Connectivity::four, Connectivity::eight};
+constexpr std::array<Heuristic, 5> kHeuristics{Heuristic::manhattan, Heuristic::chebyshev, Heuristic::octile,
+                                               Heuristic::euclidean, Heuristic::squared_euclidean};
+constexpr std::array<float, 4> kWeights{0.0F, 1.0F, 1.5F, 3.0F};
+
+// A 48x48 room: a wall with one gap, a band of cost levels, unknown cells on the direct line.
+void draw_room() noexcept {
+  (void)grid.resize(48, 48, cost::free_space);
+  for (std::int32_t y = 0; y < 48; ++y) {
+    if (y != 40) grid.set({24, y}, cost::lethal);
+    grid.set({10, y}, static_cast<Cost>(y * 5 % 253));
+  }
+  for (std::int32_t x = 30; x < 40; ++x) grid.set({x, 20}, cost::unknown);
+}
+
+// The same room with the goal (44, 44) boxed in by a ring of obstacles.
+void draw_walled_goal() noexcept {
+  draw_room();
+  for (std::int32_t x = 42; x <= 46; ++x) {
+    grid.set({x, 42}, cost::lethal);
+    grid.set({x, 46}, cost::inscribed);
+  }
+  for (std::int32_t y = 42; y <= 46; ++y) {
+    grid.set({42, y}, cost::lethal);
+    grid.set({46, y}, cost::lethal);
+  }
+}
+
+/// Everything the core offers, with counting on around it by the caller. Allocation-free itself.
+void exercise_the_core() noexcept {
+  outcome_count = 0;
+  PlanOptions o;
+  PathSpan path = buffer.span();
+
+  draw_room();
+  for (const Connectivity c : kConnectivities) {
+    for (const Heuristic h : kHeuristics) {
+      for (const float w : kWeights) {
+        for (const Cost ua : {cost::lethal, cost::free_space, Cost{40}}) {  // each change rebuilds the step tables
+          o = PlanOptions{};
+          o.connectivity = c;
+          o.heuristic = h;
+          o.weight = w;
+          o.unknown_as = ua;
+          path = buffer.span();
+          record("found", PlanStatus::found, planner.plan(grid.view(), {1, 1}, {46, 30}, o, path));
+        }
+      }
+    }
+  }
+
+  draw_walled_goal();
+  for (const Connectivity c : kConnectivities) {
+    for (const Heuristic h : kHeuristics) {
+      o = PlanOptions{};
+      o.connectivity = c;
+      o.heuristic = h;
+      path = buffer.span();
+      record("no_path", PlanStatus::no_path, planner.plan(grid.view(), {1, 1}, {44, 44}, o, path));
+    }
+  }
+
+  draw_room();
+  o = PlanOptions{};
+  path = buffer.span();
+  record("start_outside", PlanStatus::start_outside, planner.plan(grid.view(), {-1, 3}, {5, 5}, o, path));
+  record("goal_outside", PlanStatus::goal_outside, planner.plan(grid.view(), {3, 3}, {5, 48}, o, path));
+  record("start_blocked", PlanStatus::start_blocked, planner.plan(grid.view(), {24, 3}, {5, 5}, o, path));
+  record("goal_blocked", PlanStatus::goal_blocked, planner.plan(grid.view(), {3, 3}, {24, 5}, o, path));
+  record("goal_blocked (unknown)", PlanStatus::goal_blocked, planner.plan(grid.view(), {3, 3}, {31, 20}, o, path));
+  o.weight = -1.0F;
+  record("bad_options (negative)", PlanStatus::bad_options, planner.plan(grid.view(), {3, 3}, {5, 5}, o, path));
+  o.weight = std::numeric_limits<float>::quiet_NaN();
+  record("bad_options (NaN)", PlanStatus::bad_options, planner.plan(grid.view(), {3, 3}, {5, 5}, o, path));
+  o.weight = 256.0F;
+  record("bad_options (too large)", PlanStatus::bad_options, planner.plan(grid.view(), {3, 3}, {5, 5}, o, path));
+  o = PlanOptions{};
+  (void)too_large_grid.resize(60, 60);
+  record("map_too_large", PlanStatus::map_too_large, planner.plan(too_large_grid.view(), {0, 0}, {1, 1}, o, path));
+  PathSpan tiny = tiny_buffer.span();
+  record("path_buffer_too_small", PlanStatus::path_buffer_too_small, planner.plan(grid.view(), {1, 1}, {46, 30}, o, tiny));
+  o.max_expansions = 10;
+  record("budget_exhausted", PlanStatus::budget_exhausted, planner.plan(grid.view(), {1, 1}, {46, 30}, o, path));
+  o = PlanOptions{};
+  record("start == goal", PlanStatus::found, planner.plan(grid.view(), {7, 7}, {7, 7}, o, path));
+
+  // f = g + 255 x squared Euclidean passes 2^32 - 1 here: the keys saturate, the path is still found.
+  // (cost_overflow itself needs a path cost above 2^32 - 1 units: a map of about 10^6 cells.)
+  (void)saturating_grid.resize(160, 160);
+  o = PlanOptions{};
+  o.heuristic = Heuristic::squared_euclidean;
+  o.weight = 255.0F;
+  PathSpan long_path = long_buffer.span();
+  record("saturated f keys", PlanStatus::found,
+         saturating_planner.plan(saturating_grid.view(), {0, 0}, {159, 159}, o, long_path));
+
+  // More than 4095 searches: the search id wraps and the marker arrays are cleared.
+  bool all_found = true;
+  for (int i = 0; i < 5000; ++i) {
+    o = PlanOptions{};
+    o.unknown_as = (i % 3 == 0) ? cost::free_space : cost::lethal;
+    path = buffer.span();
+    all_found = planner.plan(grid.view(), {20, 2}, {27, 9}, o, path).status == PlanStatus::found && all_found;
+  }
+  PlanResult wrap;
+  wrap.status = all_found ? PlanStatus::found : PlanStatus::no_path;
+  record("5000 searches over the id wraparound", PlanStatus::found, wrap);
+
+  // The names are static strings.
+  for (unsigned s = 0; s <= static_cast<unsigned>(PlanStatus::cost_overflow); ++s) (void)to_string(static_cast<PlanStatus>(s));
+  for (const Heuristic h : kHeuristics) (void)to_string(h);
+}
+
+void* volatile g_sink = nullptr;  // keeps the control allocations observable to the optimiser
+volatile std::size_t g_size = 100;
+
+}  // namespace
+
+TEST_CASE("no-alloc: the counter sees every kind of allocation (positive control)", "[alloc]") {
+  start_counting();
+  {
+    std::vector<int> v(g_size);  // operator new / delete
+    g_sink = v.data();
+  }
+  const AllocCounts vector_counts = stop_counting();
+  CHECK(vector_counts.news >= 1);
+  CHECK(vector_counts.deletes >= 1);
+
+  start_counting();
+  {
+    int* a = new int[g_size];
+    g_sink = a;
+    delete[] a;
+    int* b = new (std::nothrow) int(3);
+    g_sink = b;
+    delete b;
+    struct alignas(64) Wide {
+      unsigned char bytes[64];
+    };
+    auto w = std::make_unique<Wide>();  // aligned new and delete
+    g_sink = w.get();
+  }
+  const AllocCounts overload_counts = stop_counting();
+  CHECK(overload_counts.news == 3);
+  CHECK(overload_counts.deletes == 3);
+
+  start_counting();
+  {
+    void* p = std::malloc(g_size);
+    g_sink = p;
+    p = std::realloc(p, 2 * g_size);
+    g_sink = p;
+    std::free(p);
+    void* q = std::calloc(g_size, 4);
+    g_sink = q;
+    std::free(q);
+  }
+  const AllocCounts c_counts = stop_counting();
+  CHECK(c_counts.mallocs == 3);  // malloc, realloc, calloc
+  CHECK(c_counts.frees == 2);
+
+  // Outside a counted region nothing is counted.
+  start_counting();
+  const AllocCounts empty = stop_counting();
+  {
+    std::vector<int> v(g_size);
+    g_sink = v.data();
+  }
+  CHECK(empty.total() == 0);
+  CHECK(stop_counting().total() == 0);
+}
+
+TEST_CASE("no-alloc: planning allocates nothing on any path", "[alloc]") {
+  exercise_the_core();  // once uncounted: nothing lazy may hide behind a first call ...
+  start_counting();
+  exercise_the_core();  // ... and once counted
+  const AllocCounts counts = stop_counting();
+  CHECK(counts.news == 0);
+  CHECK(counts.deletes == 0);
+  CHECK(counts.mallocs == 0);
+  CHECK(counts.frees == 0);
+
+  // The counted run really went down every path.
+  REQUIRE(outcome_count <= outcomes.size());
+  CHECK(outcome_count == 2U * 5U * 4U * 3U + 2U * 5U + 14U);
+  for (std::size_t i = 0; i < outcome_count; ++i) {
+    INFO(outcomes[i].what << ": want " << to_string(outcomes[i].want) << ", got " << to_string(outcomes[i].got));
+    CHECK(outcomes[i].got == outcomes[i].want);
+  }
+}
+
+TEST_CASE("no-alloc: constructing a planner and its first plan allocate nothing", "[alloc]") {
+  // Nothing may be allocated lazily on first use either: the planner is (re)constructed in place,
+  // in its static storage, inside the counted region.
+  static FastAStar<16, 16> fresh;
+  static Grid<16, 16> small;
+  static PathBuffer<256> small_buffer;
+  std::destroy_at(&fresh);
+  start_counting();
+  std::construct_at(&fresh);
+  (void)small.resize(16, 16);
+  PathSpan path = small_buffer.span();
+  const PlanResult r = fresh.plan(small.view(), {0, 0}, {15, 15}, PlanOptions{}, path);
+  const AllocCounts counts = stop_counting();
+  CHECK(counts.total() == 0);
+  CHECK(r.status == PlanStatus::found);
+  CHECK(r.cost_units == 15U * step::diagonal);
+}

@@ -1,0 +1,24 @@
+# The core's rules, checked on its source text: no heap and no exception or RTTI constructs
+# (check_core_rules.py), with fixtures proving that the checker catches what it should and
+# lets look-alikes in comments, strings and names pass.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(_checker ${CMAKE_CURRENT_SOURCE_DIR}/check_core_rules.py)
+set(_fixtures ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
+
+# core/tests holds the core's unit tests (PX4 style): test code, free to allocate and throw.
+add_test(NAME "core_rules: core is heap and exception free"
+  COMMAND ${Python3_EXECUTABLE} ${_checker} ${PROJECT_SOURCE_DIR}/core --exclude ${PROJECT_SOURCE_DIR}/core/tests)
+
+add_test(NAME "core_rules: checker catches a planted violation"
+  COMMAND ${Python3_EXECUTABLE} ${_checker} ${_fixtures}/bad)
+set_tests_properties("core_rules: checker catches a planted violation" PROPERTIES WILL_FAIL TRUE)
+
+# Every planted construct, by file and line (the checker reports files and lines in order).
+add_test(NAME "core_rules: checker reports every planted violation by file and line"
+  COMMAND ${Python3_EXECUTABLE} ${_checker} ${_fixtures}/bad)
+set_tests_properties("core_rules: checker reports every planted violation by file and line" PROPERTIES
+  PASS_REGULAR_EXPRESSION
+  "after_literals.cpp:3: new .*:4: throw .*:5: delete .*:6: malloc\\(\\) .*:7: typeid .*:8: try .*:8: catch .*planted_violation.cpp:3: #include <vector> .*:7: std::vector .*:8: throw .*10 forbidden construct")
+
+add_test(NAME "core_rules: checker passes look-alikes in comments, strings and names"
+  COMMAND ${Python3_EXECUTABLE} ${_checker} ${_fixtures}/good)
