@@ -19,7 +19,7 @@ constexpr bool is_level(Cost c) noexcept { return c <= max_level; }
 }  // namespace cost
 
 /// Integer path-cost units. A straight free step costs 985 and a diagonal free step 1393:
-/// 1393/985 is a convergent of sqrt(2) (1393/985 - sqrt(2) = 3.6e-7, relative 2.6e-7), so
+/// 1393/985 is a convergent of sqrt(2) (short of it by 3.6e-7, relative 2.6e-7), so
 /// octile lengths come out 40x closer than the 1e-5 of published benchmark answers while all
 /// arithmetic stays integral. A path of L cells costs at most L * 1393 * 16.75 units: uint32
 /// holds any path of 184,000 cells at the highest cost level (longer ones report an overflow).
@@ -27,7 +27,7 @@ namespace step {
 inline constexpr std::uint32_t straight = 985;
 inline constexpr std::uint32_t diagonal = 1393;
 inline constexpr double units_per_cell = 985.0;
-/// Relative amount by which a unit-cost diagonal exceeds sqrt(2) in these units.
+/// Relative amount by which a free diagonal step in these units falls short of sqrt(2).
 inline constexpr double diagonal_relative_error = 2.6e-7;
 /// A level-v cell multiplies the cost of entering it by (1 + v/16): level 16 costs 2x, level 252 ~16.75x.
 inline constexpr std::uint32_t level_divisor = 16;
