@@ -21,7 +21,7 @@ class OpenList {
   bool empty() const noexcept { return !has_front_ && size_ == 0; }
 
   /// Adds a cell that is not in the list. O(log n).
-  void push(std::uint64_t key, std::uint32_t cell) noexcept {
+  [[gnu::always_inline]] inline void push(std::uint64_t key, std::uint32_t cell) noexcept {
     if (has_front_) {
       if (key < front_key_) {
         sift_up(size_++, front_key_, front_cell_);
@@ -37,7 +37,7 @@ class OpenList {
   }
 
   /// Lowers the key of a cell that is in the list. O(log n).
-  void decrease(std::uint64_t key, std::uint32_t cell) noexcept {
+  [[gnu::always_inline]] inline void decrease(std::uint64_t key, std::uint32_t cell) noexcept {
     const std::uint32_t slot = pos_[cell];
     if (slot == in_front) {
       front_key_ = key;
@@ -51,7 +51,7 @@ class OpenList {
   }
 
   /// Removes and returns the cell with the least key. O(1) from the front slot, else O(log n).
-  std::uint32_t pop() noexcept {
+  [[gnu::always_inline]] inline std::uint32_t pop() noexcept {
     if (has_front_) {
       has_front_ = false;
       return front_cell_;

@@ -64,14 +64,10 @@ struct Relax {
   CellXY goal;
   std::uint32_t weight_q8;
   std::uint32_t g_from = 0;
-  bool overflow = false;
-
-  void from(std::uint32_t g_expanded) noexcept { g_from = g_expanded; }
 
   [[gnu::always_inline]] inline void operator()(std::uint32_t v, std::uint32_t step_cost, std::uint16_t dir,
                                                 std::int32_t vx, std::int32_t vy) noexcept {
-    const std::uint32_t gv = g_from + step_cost;
-    overflow |= gv < g_from;
+    const std::uint32_t gv = g_from + step_cost;  // no overflow: the caller checked g_from
     const std::uint16_t mv = mark[v];
     const bool seen = (mv >> 4) == id;
     if (seen && gv >= g[v]) return;
@@ -180,9 +176,12 @@ PlanResult PlannerBase::search(const GridView& grid, std::uint32_t start, std::u
   const CellXY start_xy = grid.cell(start);
   open.push(key_of<H>(start_xy.x, start_xy.y, 0, goal_xy, weight_q8), start);
   Relax<H> relax{g, mark, open, id, goal_xy, weight_q8};
+  const std::uint32_t budget = options.max_expansions != 0 ? options.max_expansions : 0xFFFFFFFFU;
+  // Any step costs at most this, so a cell with g below kMaxExpandableG cannot overflow a neighbour.
+  constexpr std::uint32_t kMaxExpandableG = 0xFFFFFFFFU - step::enter_cost(step::diagonal, cost::max_level);
   while (!open.empty()) {
     const std::uint32_t u = open.pop();
-    if (options.max_expansions != 0 && r.expansions == options.max_expansions) {
+    if (r.expansions == budget) {
       r.status = PlanStatus::budget_exhausted;
       return r;
     }
@@ -194,7 +193,11 @@ PlanResult PlannerBase::search(const GridView& grid, std::uint32_t start, std::u
     const auto row = static_cast<std::uint32_t>(u * inv_stride);
     const auto uy = static_cast<std::int32_t>(row) - 1;
     const auto ux = static_cast<std::int32_t>(u - row * stride) - 1;
-    relax.from(gu);
+    if (gu > kMaxExpandableG) {
+      r.status = PlanStatus::cost_overflow;
+      return r;
+    }
+    relax.g_from = gu;
     const std::uint32_t n = u - stride, so = u + stride, w = u - 1, e = u + 1;
     const std::uint32_t cn = straight_[cells[n]], cs = straight_[cells[so]];
     const std::uint32_t cw = straight_[cells[w]], ce = straight_[cells[e]];
@@ -215,10 +218,6 @@ PlanResult PlannerBase::search(const GridView& grid, std::uint32_t start, std::u
       if (cs && ce) {
         if (const std::uint32_t c = diagonal_[cells[so + 1]]) relax(so + 1, c, 7, ux + 1, uy + 1);
       }
-    }
-    if (relax.overflow) {
-      r.status = PlanStatus::cost_overflow;
-      return r;
     }
   }
   if ((mark[goal] >> 4) != id || (mark[goal] & kClosedBit) == 0) {
