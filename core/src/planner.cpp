@@ -31,7 +31,7 @@ struct Octile {
 struct Euclidean {
   static std::uint64_t h(std::uint32_t dx, std::uint32_t dy) noexcept {
     const double d = std::sqrt(static_cast<double>(dx) * dx + static_cast<double>(dy) * dy);
-    return static_cast<std::uint64_t>(d * step::units_per_cell);
+    return static_cast<std::uint64_t>(d * step::euclidean_units_per_cell);
   }
 };
 struct SquaredEuclidean {

@@ -60,3 +60,12 @@ TEST_CASE("step costs grow with the cost level and block sentinels") {
   CHECK(step::enter_cost(step::straight, cost::unknown, cost::free_space) == 985U);
   CHECK(step::enter_cost(step::straight, cost::unknown, 32) == 2955U);
 }
+
+TEST_CASE("the Euclidean unit never exceeds a step, so the heuristic stays admissible on any run") {
+  // A diagonal run of n cells costs n * diagonal; its Euclidean length is n * sqrt(2) cells.
+  CHECK(step::euclidean_units_per_cell * 1.4142135623730951 <= static_cast<double>(step::diagonal));
+  CHECK(step::euclidean_units_per_cell <= static_cast<double>(step::straight));
+  CHECK(static_cast<double>(step::diagonal) / step::straight < 1.4142135623730951);
+  CHECK(1.4142135623730951 - static_cast<double>(step::diagonal) / step::straight <
+        step::diagonal_relative_error * 1.4142135623730951);
+}

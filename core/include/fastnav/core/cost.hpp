@@ -27,6 +27,10 @@ namespace step {
 inline constexpr std::uint32_t straight = 985;
 inline constexpr std::uint32_t diagonal = 1393;
 inline constexpr double units_per_cell = 985.0;
+/// Euclidean distance in these units: one cell of straight-line distance is 1393/sqrt(2), just
+/// under 985, so that a diagonal run of n cells is at most 1393 n and the heuristic never
+/// overestimates, however long the run.
+inline constexpr double euclidean_units_per_cell = 1393.0 / 1.4142135623730951;
 /// Relative amount by which a free diagonal step in these units falls short of sqrt(2).
 inline constexpr double diagonal_relative_error = 2.6e-7;
 /// A level-v cell multiplies the cost of entering it by (1 + v/16): level 16 costs 2x, level 252 ~16.75x.
