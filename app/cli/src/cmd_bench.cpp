@@ -31,6 +31,8 @@ struct Column {
 
 double ratio(double a, double b) { return b > 0 ? a / b : 0.0; }
 
+constexpr std::size_t kBytesPerCell = sizeof(core::Cost) + core::PlannerBase::bytes_per_cell;
+
 }  // namespace
 
 int bench_command(const BenchArgs& args) {
@@ -121,6 +123,7 @@ int bench_command(const BenchArgs& args) {
         {"speedup_vs_boost", boost ? nlohmann::json(ratio(b.median, f.median)) : nlohmann::json(nullptr)},
         {"speedup_vs_textbook", ratio(t.median, ft.median)},
         {"disagreements", disagreements},
+        {"fastnav_bytes_per_cell", kBytesPerCell},
     };
     std::printf("%s\n", j.dump(2).c_str());
   } else {
@@ -138,6 +141,8 @@ int bench_command(const BenchArgs& args) {
                 ratio(t.median, ft.median), ft.median);
     if (boost) std::printf("  Boost graph built once in %.1f ms (not in the per-query times)\n", boost_build_ms);
     std::printf("  cost disagreements between planners: %zu\n", disagreements);
+    std::printf("  fastnav memory: %zu bytes per cell (grid 1 + planner %zu)\n", kBytesPerCell,
+                core::PlannerBase::bytes_per_cell);
   }
   return disagreements == 0 ? 0 : 1;
 }
