@@ -57,7 +57,7 @@ class OpenList {
       return front_cell_;
     }
     const std::uint32_t top = cells_[0];
-    if (--size_ > 0) sift_down(0, keys_[size_], cells_[size_]);
+    if (--size_ > 0) refill_root(keys_[size_], cells_[size_]);
     return top;
   }
 
@@ -93,30 +93,40 @@ class OpenList {
     }
     place(i, key, cell);
   }
+  // Pop's repair (Floyd's bottom-up sift): the hole at the root follows the least children down
+  // to a leaf without comparing against the moved entry, which belongs near the bottom anyway;
+  // then the entry rises from there. Fewer compares and no hard-to-predict early exit.
+  void refill_root(std::uint64_t key, std::uint32_t cell) noexcept {
+    std::size_t i = 0;
+    for (;;) {
+      const std::size_t first = arity * i + 1;
+      if (first >= size_) break;
+      const std::size_t best = least_child(first);
+      place(i, keys_[best], cells_[best]);
+      i = best;
+    }
+    sift_up(i, key, cell);
+  }
+  std::size_t least_child(std::size_t first) const noexcept {
+    if (first + arity <= size_) {  // a full family: a branch-free tournament
+      // Index arithmetic and an opaque mask, so the compiler cannot turn the picks into branches.
+      const std::size_t a = first + static_cast<std::size_t>(keys_[first + 1] < keys_[first]);
+      const std::size_t b = first + 2 + static_cast<std::size_t>(keys_[first + 3] < keys_[first + 2]);
+      std::uint64_t pick_b = 0 - static_cast<std::uint64_t>(keys_[b] < keys_[a]);
+      asm("" : "+r"(pick_b));
+      return a ^ ((a ^ b) & static_cast<std::size_t>(pick_b));
+    }
+    std::size_t best = first;
+    for (std::size_t c = first + 1; c < size_; ++c) best = keys_[c] < keys_[best] ? c : best;
+    return best;
+  }
   void sift_down(std::size_t i, std::uint64_t key, std::uint32_t cell) noexcept {
     for (;;) {
       const std::size_t first = arity * i + 1;
       if (first >= size_) break;
-      std::size_t best = first;
-      std::uint64_t best_key = keys_[first];
-      if (first + arity <= size_) {  // a full family: a branch-free tournament
-        // Index arithmetic instead of ?: so the compiler cannot turn the picks into branches.
-        const std::size_t a = first + static_cast<std::size_t>(keys_[first + 1] < keys_[first]);
-        const std::size_t b = first + 2 + static_cast<std::size_t>(keys_[first + 3] < keys_[first + 2]);
-        const std::uint64_t ka = keys_[a];
-        const std::uint64_t kb = keys_[b];
-        std::uint64_t pick_b = 0 - static_cast<std::uint64_t>(kb < ka);
-        asm("" : "+r"(pick_b));  // an opaque mask: the compiler must not turn the pick into a branch
-        best = a ^ ((a ^ b) & static_cast<std::size_t>(pick_b));
-        best_key = ka ^ ((ka ^ kb) & pick_b);
-      } else {
-        for (std::size_t c = first + 1; c < size_; ++c) {
-          best = keys_[c] < best_key ? c : best;
-          best_key = keys_[best];
-        }
-      }
-      if (best_key >= key) break;
-      place(i, best_key, cells_[best]);
+      const std::size_t best = least_child(first);
+      if (keys_[best] >= key) break;
+      place(i, keys_[best], cells_[best]);
       i = best;
     }
     place(i, key, cell);
