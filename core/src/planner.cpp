@@ -161,8 +161,9 @@ PlanResult PlannerBase::search(const GridView& grid, std::uint32_t start, std::u
   // Direction d: 0 N, 1 S, 2 W, 3 E, 4 NW, 5 NE, 6 SW, 7 SE. A cell's marker keeps the
   // direction of the step that reached it; back[d] undoes it.
   const std::uint32_t back[8] = {stride, 0U - stride, 1U, 0U - 1U, stride + 1U, stride - 1U, 1U - stride, 0U - stride - 1U};
-  // Row of a padded index without a division: exact while index * stride < 2^40.
-  const double inv_stride = (1.0 / stride) * (1.0 + 0x1p-40);
+  // Row of a padded index by a multiply instead of a division; the estimate is off by at most
+  // one row for any 32-bit index, and the two (never taken, so free) corrections make it exact.
+  const double inv_stride = 1.0 / stride;
   const CellXY goal_xy = grid.cell(goal);
   const auto weight_q8 = static_cast<std::uint32_t>(options.weight * 256.0F);
   const std::uint16_t id = next_search_id();
@@ -190,7 +191,9 @@ PlanResult PlannerBase::search(const GridView& grid, std::uint32_t start, std::u
     if (u == goal) break;
 
     const std::uint32_t gu = g[u];
-    const auto row = static_cast<std::uint32_t>(u * inv_stride);
+    auto row = static_cast<std::uint32_t>(u * inv_stride);
+    if (row * stride > u) --row;
+    if ((row + 1) * stride <= u) ++row;
     const auto uy = static_cast<std::int32_t>(row) - 1;
     const auto ux = static_cast<std::int32_t>(u - row * stride) - 1;
     if (gu > kMaxExpandableG) {
