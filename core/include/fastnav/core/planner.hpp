@@ -99,8 +99,9 @@ class PlannerBase {
   PlannerBase& operator=(const PlannerBase&) = delete;
 
   /// Plans from `start` to `goal` on `grid` and writes the cells, start first, into `path`.
-  /// Time: O(E log E) for E expansions (E <= cells, more only when w > 1 or an inadmissible
-  ///   heuristic reopens cells), O(1) set-up: marker arrays are never cleared between searches.
+  /// Time: O(E log n) for E expansions and at most n open cells (E <= map cells, more only when
+  ///   w > 1 or an inadmissible heuristic reopens cells); O(1) set-up: marker arrays are never
+  ///   cleared between searches (once every 4095 calls, O(cells)).
   /// Memory: none beyond the object; allocates nothing, never throws.
   /// All-or-nothing: `path.size` is the path length on `found`, else 0.
   PlanResult plan(const GridView& grid, CellXY start, CellXY goal, const PlanOptions& options,
@@ -109,7 +110,8 @@ class PlannerBase {
   /// Padded cells (map cells plus a one-cell border) this planner can search.
   std::size_t capacity_cells() const noexcept { return capacity_; }
   /// Planner bytes per padded cell: g (4), marker (2), open-list key (8), slot cell (4), slot index (4).
-  static constexpr std::size_t bytes_per_cell = 4 + 2 + 8 + 4 + 4;
+  static constexpr std::size_t bytes_per_cell =
+      sizeof(std::uint32_t) + sizeof(std::uint16_t) + sizeof(std::uint64_t) + 2 * sizeof(std::uint32_t);
 
  protected:
   PlannerBase(std::uint32_t* g, std::uint16_t* mark, std::uint64_t* keys, std::uint32_t* slots, std::uint32_t* pos,
@@ -156,6 +158,8 @@ class FastAStar final : private detail::PlannerStorage<Grid<MaxWidth, MaxHeight>
 
  public:
   static constexpr std::size_t capacity = Grid<MaxWidth, MaxHeight>::capacity_padded;
+  static_assert(sizeof(Storage) == capacity * bytes_per_cell, "bytes_per_cell must describe the storage");
+  /// O(capacity): zero-fills the storage. Allocates nothing.
   FastAStar() noexcept : Storage(), PlannerBase(Storage::g.data(), Storage::mark.data(), Storage::keys.data(), Storage::slots.data(), Storage::pos.data(), capacity) {}
 };
 
