@@ -141,12 +141,12 @@ class PlannerBase {
 namespace detail {
 // Storage comes first among FastAStar's bases, so it exists before PlannerBase points at it.
 template <std::size_t Cells>
-struct PlannerStorage {
-  std::array<std::uint32_t, Cells> g{};
-  std::array<std::uint16_t, Cells> mark{};
+struct PlannerStorage {  // widest first, so no padding between the arrays
   std::array<std::uint64_t, Cells> keys{};
+  std::array<std::uint32_t, Cells> g{};
   std::array<std::uint32_t, Cells> slots{};
   std::array<std::uint32_t, Cells> pos{};
+  std::array<std::uint16_t, Cells> mark{};
 };
 }  // namespace detail
 
@@ -158,7 +158,7 @@ class FastAStar final : private detail::PlannerStorage<Grid<MaxWidth, MaxHeight>
 
  public:
   static constexpr std::size_t capacity = Grid<MaxWidth, MaxHeight>::capacity_padded;
-  static_assert(sizeof(Storage) == capacity * bytes_per_cell, "bytes_per_cell must describe the storage");
+  static_assert(sizeof(Storage) - capacity * bytes_per_cell < alignof(Storage), "bytes_per_cell must describe the storage");
   /// O(capacity): zero-fills the storage. Allocates nothing.
   FastAStar() noexcept : Storage(), PlannerBase(Storage::g.data(), Storage::mark.data(), Storage::keys.data(), Storage::slots.data(), Storage::pos.data(), capacity) {}
 };
