@@ -153,3 +153,14 @@ TEST_CASE("reference: search ids wrap without stale markers") {
     REQUIRE(r.cost_units == 5 * S);
   }
 }
+
+TEST_CASE("reference: a planner of odd capacity plans like any other") {
+  static Grid<49, 3> odd_grid;  // 51 x 5 padded cells: an odd count
+  static FastAStar<49, 3> odd_planner;
+  REQUIRE(odd_grid.resize(49, 3) == GridStatus::ok);
+  PathSpan path = buffer.span();
+  const auto r = odd_planner.plan(odd_grid.view(), {0, 0}, {48, 2}, PlanOptions{}, path);
+  REQUIRE(r.status == PlanStatus::found);
+  CHECK(r.cost_units == 46 * S + 2 * D);
+  CHECK(PlannerBase::bytes_per_cell == 22);
+}
