@@ -18,10 +18,15 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(FastnavWarnings)
 include(FastnavSanitizers)
 
-set(FASTNAV_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ data folder (Moving AI maps, protocol recordings)")
+cmake_path(SET _fastnav_shared NORMALIZE "${CMAKE_CURRENT_SOURCE_DIR}/../shared")
+set(FASTNAV_SHARED_DIR "${_fastnav_shared}" CACHE PATH "The shared/ data folder (Moving AI maps, protocol recordings)")
 
 if(FASTNAV_BUILD_TESTS)
   enable_testing()  # before the subdirectories, so the tests beside each module are registered
+  find_package(Catch2 2 REQUIRED)
+  include(Catch)
+  add_library(fastnav_test_main OBJECT tests/catch_main.cpp)
+  target_link_libraries(fastnav_test_main PUBLIC Catch2::Catch2)
 endif()
 
 add_subdirectory(core)

@@ -17,16 +17,11 @@ target_include_directories(fastnav_maps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inclu
 target_link_libraries(fastnav_maps PUBLIC fastnav::core PRIVATE fastnav_warnings)
 
 if(FASTNAV_BUILD_TESTS)
-  # ctest only sees directories where testing is on, and the top level enables it after app/.
-  enable_testing()
-  find_package(Catch2 2 REQUIRED)
   add_executable(maps_tests
-    tests/main.cpp
     tests/test_movingai_parse.cpp
     tests/test_movingai_shared.cpp)
-  target_link_libraries(maps_tests PRIVATE fastnav::maps fastnav::core Catch2::Catch2 fastnav_warnings)
+  target_link_libraries(maps_tests PRIVATE fastnav_test_main fastnav::maps fastnav::core fastnav_warnings)
   target_compile_definitions(maps_tests PRIVATE FASTNAV_SHARED_DIR="${FASTNAV_SHARED_DIR}")
-  include(Catch)
   catch_discover_tests(maps_tests TEST_PREFIX "maps: ")
 endif()
 

@@ -1,16 +1,9 @@
 # Unit tests beside the module they test (PX4 style).
-find_package(Catch2 2 REQUIRED)
-include(Catch)
-
-# Catch2's main, compiled once for every core test executable.
-add_library(fastnav_core_test_main OBJECT main.cpp)
-target_link_libraries(fastnav_core_test_main PUBLIC Catch2::Catch2)
-
 add_executable(core_tests
   test_grid.cpp
   test_planner_reference.cpp
   test_planner_property.cpp)
-target_link_libraries(core_tests PRIVATE fastnav_core_test_main fastnav::core Catch2::Catch2 fastnav_warnings)
+target_link_libraries(core_tests PRIVATE fastnav_test_main fastnav::core Catch2::Catch2 fastnav_warnings)
 catch_discover_tests(core_tests TEST_PREFIX "core: ")
 
 # The no-allocation proof: its own executable, because it replaces the global operator new and
@@ -19,7 +12,7 @@ catch_discover_tests(core_tests TEST_PREFIX "core: ")
 add_executable(core_alloc_tests
   test_no_alloc.cpp
   alloc_counter.cpp)
-target_link_libraries(core_alloc_tests PRIVATE fastnav_core_test_main fastnav::core Catch2::Catch2 fastnav_warnings)
+target_link_libraries(core_alloc_tests PRIVATE fastnav_test_main fastnav::core Catch2::Catch2 fastnav_warnings)
 target_link_options(core_alloc_tests PRIVATE
   "LINKER:--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free,--wrap=aligned_alloc,--wrap=posix_memalign")
 catch_discover_tests(core_alloc_tests TEST_PREFIX "core: ")

@@ -92,10 +92,15 @@ def bad_input(fastnav, data):
 
 def usage(fastnav):
     for args in ([], ["frobnicate"], ["scen"], ["scen", "a.map", "a.scen", "--heuristic", "nope"],
-                 ["scen", "a.map", "a.scen", "--weight", "-1"]):
+                 ["scen", "a.map", "a.scen", "--weight", "-1"], ["scen", "a.map", "a.scen", "--weight", "nan"],
+                 ["bench", "a.map", "a.scen", "--textbook-budget", "nan"],
+                 ["bench", "a.map", "a.scen", "--textbook-max", "-1"]):
         p = run(fastnav, *args)
         if p.returncode != 2:
             fail(f"{args}: expected exit 2", p)
+    p = run(fastnav, "frobnicate")
+    if "unknown command 'frobnicate'" not in p.stderr:
+        fail("an unknown command must be named", p)
     p = run(fastnav, "--help")
     if p.returncode != 0 or "scen" not in p.stdout:
         fail("--help must list the commands", p)

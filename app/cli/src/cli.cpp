@@ -1,6 +1,10 @@
 #include "fastnav/cli/cli.hpp"
 
 #include <CLI/CLI.hpp>
+#include <cctype>
+#include <cstdio>
+#include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "names.hpp"
@@ -8,11 +12,33 @@
 namespace fastnav::cli {
 namespace {
 
-void add_heuristic_options(CLI::App& cmd, core::Heuristic& heuristic, double& weight) {
-  cmd.add_option("--heuristic", heuristic, "octile (default), chebyshev, manhattan, euclidean, squared_euclidean")
-      ->transform(CLI::CheckedTransformer(heuristic_names(), CLI::ignore_case));
+// A number in [lo, hi]; NaN and text are refused with a message that says what is wanted.
+CLI::Validator number_in(double lo, double hi, const std::string& what) {
+  return CLI::Validator(
+      [lo, hi, what](std::string& text) -> std::string {
+        double v = 0;
+        if (!CLI::detail::lexical_cast(text, v) || !(v >= lo && v <= hi)) return "'" + text + "' is not " + what;
+        return {};
+      },
+      what);
+}
+
+void add_heuristic_options(CLI::App& cmd, std::string& heuristic, double& weight) {
+  std::vector<std::string> names;
+  for (const auto& [name, h] : heuristic_names()) names.push_back(name);
+  cmd.add_option("--heuristic", heuristic,
+                 "octile (default; also diagonal), chebyshev (max), manhattan (m), euclidean (e), "
+                 "squared_euclidean (sqr)")
+      ->check(CLI::IsMember(names, CLI::ignore_case))
+      ->option_text("NAME");
   cmd.add_option("--weight", weight, "heuristic weight w: 0 Dijkstra, 1 A* (default), >1 weighted A*")
-      ->check(CLI::Range(0.0, 255.0));
+      ->check(number_in(0.0, 255.0, "a weight from 0 to 255"));
+}
+
+core::Heuristic heuristic_from(const std::string& name) {
+  std::string lower = name;
+  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return heuristic_names().at(lower);
 }
 
 }  // namespace
@@ -23,32 +49,45 @@ int run(int argc, char** argv) {
   int rc = 0;
 
   ScenArgs scen;
+  std::string scen_heuristic = "octile", bench_heuristic = "octile";
   auto* s = app.add_subcommand("scen", "run every query of a Moving AI scenario and check it against the published optimum");
   s->add_option("map", scen.map, "Moving AI .map file")->required();
   s->add_option("scen", scen.scen, "Moving AI .scen file")->required();
-  add_heuristic_options(*s, scen.heuristic, scen.weight);
+  add_heuristic_options(*s, scen_heuristic, scen.weight);
   s->add_flag("--json", scen.json, "print one JSON object");
-  s->callback([&] { rc = scen_command(scen); });
+  s->callback([&] {
+    scen.heuristic = heuristic_from(scen_heuristic);
+    rc = scen_command(scen);
+  });
 
   BenchArgs bench;
   auto* b = app.add_subcommand("bench", "time fastnav, the textbook A* and Boost.Graph A* side by side on the same queries");
   b->add_option("map", bench.map, "Moving AI .map file")->required();
   b->add_option("scen", bench.scen, "Moving AI .scen file")->required();
-  add_heuristic_options(*b, bench.heuristic, bench.weight);
+  add_heuristic_options(*b, bench_heuristic, bench.weight);
   b->add_flag("--json", bench.json, "print one JSON object");
   b->add_option("--textbook-budget", bench.textbook_budget_s, "seconds the textbook A* may use (a random subset of queries)")
-      ->check(CLI::NonNegativeNumber);
-  b->add_option("--textbook-max", bench.textbook_max, "at most this many textbook queries");
+      ->check(number_in(0.0, 1e6, "a number of seconds from 0 to 1e6"));
+  b->add_option("--textbook-max", bench.textbook_max, "at most this many textbook queries")
+      ->check(number_in(0.0, 1e9, "a count from 0 to 1e9"));
   b->add_flag("--no-boost", bench.no_boost, "skip Boost.Graph");
-  b->callback([&] { rc = bench_command(bench); });
+  b->callback([&] {
+    bench.heuristic = heuristic_from(bench_heuristic);
+    rc = bench_command(bench);
+  });
 
   DemoArgs demo;
   demo.data_dir = FASTNAV_DEFAULT_DATA_DIR;
   auto* d = app.add_subcommand("demo", "offline planning demo: every shared Moving AI map, then a side-by-side benchmark");
   d->add_option("--data", demo.data_dir, "folder of .map/.scen pairs")->capture_default_str();
-  d->add_option("--textbook-budget", demo.textbook_budget_s, "seconds the textbook A* may use")->check(CLI::NonNegativeNumber);
+  d->add_option("--textbook-budget", demo.textbook_budget_s, "seconds the textbook A* may use")
+      ->check(number_in(0.0, 1e6, "a number of seconds from 0 to 1e6"));
   d->callback([&] { rc = demo_command(demo); });
 
+  if (argc > 1 && argv[1][0] != '-' && app.get_subcommands([&](CLI::App* c) { return c->check_name(argv[1]); }).empty()) {
+    std::fprintf(stderr, "fastnav: unknown command '%s' (commands: scen, bench, demo; see --help)\n", argv[1]);
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -234,7 +234,9 @@ bool parse_query(std::string_view line, ScenarioQuery& q, std::string& error) {
   std::array<std::int32_t, 4> xy{};
   for (std::size_t i = 0; i < 4; ++i) {
     if (!parse_int(f[4 + i], xy[i])) {
-      error = std::string{names[i]} + " is not an integer: " + quote(f[4 + i]);
+      // Digits that do not fit are out of range, not "not an integer".
+      const bool digits = f[4 + i].find_first_not_of("-0123456789") == std::string_view::npos;
+      error = std::string{names[i]} + (digits ? " is out of range: " : " is not an integer: ") + quote(f[4 + i]);
       return false;
     }
   }

@@ -199,6 +199,7 @@ TEST_CASE("malformed scenarios give an error naming the line", "[movingai][scen]
       {"non-numeric bucket", v + "b\ta.map\t4\t4\t0\t0\t1\t1\t1\n", "line 2: bucket is not an integer: 'b'"},
       {"partly numeric", v + "0\ta.map\t4\t4\t0\t0\t1x\t1\t1\n", "line 2: goal x is not an integer: '1x'"},
       {"float coordinate", v + "0\ta.map\t4\t4\t0\t0.5\t1\t1\t1\n", "start y is not an integer"},
+      {"huge coordinate", v + "0\ta.map\t4\t4\t0\t0\t4000000000\t1\t1\n", "goal x is out of range: '4000000000'"},
       {"zero map width", v + "0\ta.map\t0\t4\t0\t0\t1\t1\t1\n", "line 2: map width must be 1..65535, got '0'"},
       {"huge map height", v + "0\ta.map\t4\t70000\t0\t0\t1\t1\t1\n", "map height must be 1..65535"},
       {"start outside", v + "\n0\ta.map\t4\t4\t4\t0\t1\t1\t1\n", "line 3: start (4, 0) is outside the 4x4 map"},
