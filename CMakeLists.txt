@@ -27,6 +27,7 @@ if(FASTNAV_BUILD_TESTS)
   include(Catch)
   add_library(fastnav_test_main OBJECT tests/catch_main.cpp)
   target_link_libraries(fastnav_test_main PUBLIC Catch2::Catch2)
+  target_include_directories(fastnav_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tests/support)
 endif()
 
 add_subdirectory(core)

@@ -4,6 +4,7 @@
 #include <string_view>
 
 #include "fastnav/core/planner.hpp"
+#include "fastnav_test/draw_grid.hpp"
 
 using namespace fastnav::core;
 
@@ -15,23 +16,7 @@ constexpr std::uint32_t level(Cost v) { return step::enter_cost(S, v); }
 }  // namespace
 
 namespace {
-// '.' free, '@' lethal, '?' unknown, digits: cost level 16 * digit.
-template <std::int32_t W, std::int32_t H>
-void draw(Grid<W, H>& grid, std::initializer_list<std::string_view> rows) {
-  const auto h = static_cast<std::int32_t>(rows.size());
-  const auto w = static_cast<std::int32_t>(rows.begin()->size());
-  REQUIRE(grid.resize(w, h) == GridStatus::ok);
-  std::int32_t y = 0;
-  for (std::string_view row : rows) {
-    for (std::int32_t x = 0; x < w; ++x) {
-      const char ch = row[static_cast<std::size_t>(x)];
-      const Cost c = ch == '@' ? cost::lethal : ch == '?' ? cost::unknown : ch == '.' ? cost::free_space
-                                                                                     : static_cast<Cost>(16 * (ch - '0'));
-      grid.set({x, y}, c);
-    }
-    ++y;
-  }
-}
+using fastnav::test::draw;
 
 Grid<16, 16> grid;
 FastAStar<16, 16> planner;
