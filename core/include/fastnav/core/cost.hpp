@@ -39,6 +39,7 @@ inline constexpr std::uint32_t level_divisor = 16;
 inline constexpr std::uint32_t blocked = 0;
 
 /// Cost of entering a cell of value `c` with a step of base cost `base` (0 if the cell is blocked).
+/// O(1), constexpr, allocates nothing.
 /// `unknown_cost` is what an unknown cell is treated as (cost::lethal to forbid it).
 constexpr std::uint32_t enter_cost(std::uint32_t base, Cost c, Cost unknown_cost = cost::lethal) noexcept {
   if (c == cost::unknown) c = unknown_cost;
@@ -46,13 +47,6 @@ constexpr std::uint32_t enter_cost(std::uint32_t base, Cost c, Cost unknown_cost
   return (base * (level_divisor + c) + level_divisor / 2) / level_divisor;
 }
 
-/// Step cost for each of the 256 cell values; built once per plan call, 1 KiB, lives in L1.
-struct Table {
-  std::array<std::uint32_t, 256> cost{};
-  constexpr Table(std::uint32_t base, Cost unknown_cost) noexcept {
-    for (unsigned c = 0; c < 256; ++c) cost[c] = enter_cost(base, static_cast<Cost>(c), unknown_cost);
-  }
-};
 }  // namespace step
 
 }  // namespace fastnav::core

@@ -19,6 +19,7 @@ struct CellXY {
 
 /// A size-erased, read-only view of a padded grid: what algorithms take, so they are not
 /// templated on every capacity. `cells` points at the padded storage; stride = width + 2.
+/// Every call is O(1) and allocates nothing.
 struct GridView {
   const Cost* cells = nullptr;
   std::int32_t width = 0;

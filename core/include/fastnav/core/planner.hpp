@@ -65,6 +65,7 @@ enum class PlanStatus : std::uint8_t {
   cost_overflow,          ///< a path cost passed 2^32 - 1 units
 };
 
+/// Names as used on the command line and in JSON. O(1); static strings, nothing allocated.
 const char* to_string(PlanStatus s) noexcept;
 const char* to_string(Heuristic h) noexcept;
 
@@ -84,7 +85,7 @@ struct PathSpan {
   std::uint32_t size = 0;
 };
 
-/// Fixed-capacity path storage; `span()` hands it to the planner.
+/// Fixed-capacity path storage inside the object; `span()` (O(1)) hands it to the planner.
 template <std::uint32_t Capacity>
 struct PathBuffer {
   std::array<CellXY, Capacity> cells{};
