@@ -1,11 +1,14 @@
 # The static core: no heap, no exceptions, no RTTI, no OS. Builds for Linux and arm-none-eabi.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 add_library(fastnav_core STATIC
-  src/planner.cpp)
+  src/planner.cpp
+  src/sonar.cpp)
 add_library(fastnav::core ALIAS fastnav_core)
 target_include_directories(fastnav_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_options(fastnav_core PRIVATE -fno-exceptions -fno-rtti)
+# Fixed-size Eigen only: any heap use by Eigen inside the core asserts.
+target_link_libraries(fastnav_core PUBLIC Eigen3::Eigen)
+target_compile_definitions(fastnav_core PRIVATE EIGEN_NO_MALLOC)
 target_link_libraries(fastnav_core PRIVATE fastnav_warnings)
 
-if(FASTNAV_BUILD_TESTS)
-  add_subdirectory(tests)
-endif()
+# The core's tests live in tests/core/: core/ holds only code that obeys the core's rules.

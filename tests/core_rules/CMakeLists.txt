@@ -5,9 +5,8 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(_checker ${CMAKE_CURRENT_SOURCE_DIR}/check_core_rules.py)
 set(_fixtures ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
 
-# core/tests holds the core's unit tests (PX4 style): test code, free to allocate and throw.
 add_test(NAME "core_rules: core is heap and exception free"
-  COMMAND ${Python3_EXECUTABLE} ${_checker} ${PROJECT_SOURCE_DIR}/core --exclude ${PROJECT_SOURCE_DIR}/core/tests)
+  COMMAND ${Python3_EXECUTABLE} ${_checker} ${PROJECT_SOURCE_DIR}/core)
 
 add_test(NAME "core_rules: checker catches a planted violation"
   COMMAND ${Python3_EXECUTABLE} ${_checker} ${_fixtures}/bad)

@@ -2,7 +2,8 @@
 add_executable(core_tests
   test_grid.cpp
   test_planner_reference.cpp
-  test_planner_property.cpp)
+  test_planner_property.cpp
+  test_sonar.cpp)
 target_link_libraries(core_tests PRIVATE fastnav_test_main fastnav::core Catch2::Catch2 fastnav_warnings)
 catch_discover_tests(core_tests TEST_PREFIX "core: ")
 

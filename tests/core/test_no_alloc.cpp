@@ -16,6 +16,7 @@
 
 #include "alloc_counter.hpp"
 #include "fastnav/core/planner.hpp"
+#include "fastnav/core/sonar.hpp"
 
 using namespace fastnav::core;
 using fastnav::test::AllocCounts;
@@ -255,4 +256,27 @@ TEST_CASE("no-alloc: constructing a planner and its first plan allocate nothing"
   CHECK(counts.total() == 0);
   CHECK(r.status == PlanStatus::found);
   CHECK(r.cost_units == 15U * step::diagonal);
+}
+
+TEST_CASE("no-alloc: sonar casting and simulation allocate nothing", "[alloc]") {
+  static Grid<80, 60> room;
+  REQUIRE(room.resize(80, 60, cost::free_space) == GridStatus::ok);
+  for (std::int32_t y = 0; y < 60; ++y) room.set({70, y}, cost::lethal);
+  const GridFrame frame{0.1F, Vec2::Zero()};
+  SonarParams params;
+  params.dropout_probability = 0.1F;
+  Random rng(11);
+  const Pose2 robot{Vec2{3.0F, 3.0F}, 0.3F};
+  float checksum = 0.0F;
+  start_counting();
+  for (int sweep = 0; sweep < 50; ++sweep) {
+    for (const SonarMount& mount : kPioneer2dxFrontRing) {
+      const Pose2 sensor = compose(robot, mount.pose());
+      checksum += cast_sonar(room.view(), frame, sensor, params).range_m;
+      checksum += simulate_sonar(room.view(), frame, sensor, params, rng).range_m;
+    }
+  }
+  const AllocCounts counts = stop_counting();
+  CHECK(counts.total() == 0);
+  CHECK(checksum > 0.0F);
 }

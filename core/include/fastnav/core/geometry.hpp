@@ -1,0 +1,77 @@
+#pragma once
+// Planar poses, the metric frame of a grid, and the Pioneer 2DX front sonar ring.
+// Frame: x along the grid's columns, y along its rows, headings in radians from +x toward +y
+// (the robot frame: +x forward, +y left). Fixed-size Eigen types only; nothing allocates and
+// every call is O(1).
+#include <Eigen/Core>
+#include <array>
+#include <cmath>
+
+#include "fastnav/core/grid.hpp"
+
+namespace fastnav::core {
+
+using Vec2 = Eigen::Vector2f;
+
+inline constexpr float kPi = 3.14159265358979323846F;
+constexpr float deg_to_rad(float deg) noexcept { return deg * (kPi / 180.0F); }
+
+/// Wraps an angle into [-pi, pi).
+inline float wrap_angle(float a) noexcept {
+  a = std::fmod(a + kPi, 2.0F * kPi);
+  return a < 0.0F ? a + kPi : a - kPi;
+}
+
+struct Pose2 {
+  Vec2 position = Vec2::Zero();  ///< metres
+  float heading = 0.0F;          ///< radians
+};
+
+inline Vec2 direction(float heading) noexcept { return {std::cos(heading), std::sin(heading)}; }
+
+/// A point given in the pose's frame, in the frame the pose is expressed in.
+inline Vec2 apply(const Pose2& pose, const Vec2& local) noexcept {
+  const float c = std::cos(pose.heading), s = std::sin(pose.heading);
+  return pose.position + Vec2{c * local.x() - s * local.y(), s * local.x() + c * local.y()};
+}
+
+/// `outer` followed by `inner` (inner expressed in outer's frame).
+inline Pose2 compose(const Pose2& outer, const Pose2& inner) noexcept {
+  return Pose2{apply(outer, inner.position), wrap_angle(outer.heading + inner.heading)};
+}
+
+/// Where a sonar sits on the robot: robot frame, metres and radians.
+struct SonarMount {
+  float x_m;
+  float y_m;
+  float heading_rad;
+  Pose2 pose() const noexcept { return Pose2{Vec2{x_m, y_m}, heading_rad}; }
+};
+
+/// The Pioneer 2DX front ring, sonars 0..7 (left to right), from ARIA's p2dx.p.
+inline constexpr std::array<SonarMount, 8> kPioneer2dxFrontRing{{
+    {0.069F, 0.136F, deg_to_rad(90.0F)},
+    {0.114F, 0.119F, deg_to_rad(50.0F)},
+    {0.148F, 0.078F, deg_to_rad(30.0F)},
+    {0.166F, 0.027F, deg_to_rad(10.0F)},
+    {0.166F, -0.027F, deg_to_rad(-10.0F)},
+    {0.148F, -0.078F, deg_to_rad(-30.0F)},
+    {0.114F, -0.119F, deg_to_rad(-50.0F)},
+    {0.069F, -0.136F, deg_to_rad(-90.0F)},
+}};
+
+/// The metric frame of a grid: cell (x, y) covers [origin + res*(x, y), origin + res*(x+1, y+1)).
+struct GridFrame {
+  float resolution_m = 0.1F;  ///< the paper's online maps: 10 cm cells
+  Vec2 origin_m = Vec2::Zero();
+
+  Vec2 center_of(CellXY c) const noexcept {
+    return origin_m + resolution_m * Vec2{static_cast<float>(c.x) + 0.5F, static_cast<float>(c.y) + 0.5F};
+  }
+  CellXY cell_of(const Vec2& p) const noexcept {
+    const Vec2 q = (p - origin_m) / resolution_m;
+    return {static_cast<std::int32_t>(std::floor(q.x())), static_cast<std::int32_t>(std::floor(q.y()))};
+  }
+};
+
+}  // namespace fastnav::core
