@@ -27,6 +27,11 @@ void cone_bounds(const Pose2& sensor, const SonarParams& p, Vec2& lo, Vec2& hi) 
 
 SonarReading cast_sonar(const GridView& world, const GridFrame& frame, const Pose2& sensor,
                         const SonarParams& p) noexcept {
+  // A pose or a limit that is not a number hears nothing (and must not reach the float-to-int
+  // conversions below); so does a sonar with no range.
+  if (!sensor.position.allFinite() || !std::isfinite(sensor.heading) || !(p.max_range_m > 0.0F) ||
+      !std::isfinite(p.max_range_m) || !(frame.resolution_m > 0.0F))
+    return {std::isfinite(p.max_range_m) ? p.max_range_m : 0.0F, false};
   Vec2 lo, hi;
   cone_bounds(sensor, p, lo, hi);
   const CellXY c0 = frame.cell_of(lo), c1 = frame.cell_of(hi);

@@ -152,3 +152,16 @@ TEST_CASE("sonar: a max-range reading stays a max-range reading under noise") {
     REQUIRE(r.range_m == p.max_range_m);
   }
 }
+
+TEST_CASE("sonar: a pose that is not a number, or far outside the map, hears nothing") {
+  empty_room(20, 20);
+  wall_at_column(10);
+  SonarParams p;
+  const float nan = std::nanf("");
+  CHECK_FALSE(cast_sonar(world.view(), frame, Pose2{Vec2{nan, 1.0F}, 0.0F}, p).echo);
+  CHECK_FALSE(cast_sonar(world.view(), frame, Pose2{Vec2{1.0F, 1.0F}, nan}, p).echo);
+  CHECK_FALSE(cast_sonar(world.view(), frame, Pose2{Vec2{1e20F, -1e20F}, 0.0F}, p).echo);
+  CHECK(frame.cell_of(Vec2{nan, 1e30F}) == CellXY{-(1 << 30), 1 << 30});
+  p.max_range_m = nan;
+  CHECK_FALSE(cast_sonar(world.view(), frame, Pose2{Vec2{0.5F, 0.5F}, 0.0F}, p).echo);
+}

@@ -68,9 +68,19 @@ struct GridFrame {
   Vec2 center_of(CellXY c) const noexcept {
     return origin_m + resolution_m * Vec2{static_cast<float>(c.x) + 0.5F, static_cast<float>(c.y) + 0.5F};
   }
+  /// The cell holding `p`; far-away points saturate at +-2^30 and NaN maps to -2^30, so the
+  /// conversion is always defined (the result is then simply outside any map).
   CellXY cell_of(const Vec2& p) const noexcept {
     const Vec2 q = (p - origin_m) / resolution_m;
-    return {static_cast<std::int32_t>(std::floor(q.x())), static_cast<std::int32_t>(std::floor(q.y()))};
+    return {saturating_floor(q.x()), saturating_floor(q.y())};
+  }
+
+ private:
+  static std::int32_t saturating_floor(float v) noexcept {
+    constexpr float limit = 1073741824.0F;  // 2^30
+    if (!(v > -limit)) return -(1 << 30);
+    if (!(v < limit)) return 1 << 30;
+    return static_cast<std::int32_t>(std::floor(v));
   }
 };
 
