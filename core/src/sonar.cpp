@@ -3,47 +3,23 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cone.hpp"
+
 namespace fastnav::core {
-namespace {
-
-// The corners of the cone's bounding box: the apex, both edge ends and every axis extreme of
-// the arc that lies inside the cone.
-void cone_bounds(const Pose2& sensor, const SonarParams& p, Vec2& lo, Vec2& hi) noexcept {
-  lo = hi = sensor.position;
-  auto grow = [&](float angle) {
-    const Vec2 q = sensor.position + p.max_range_m * direction(angle);
-    lo = lo.cwiseMin(q);
-    hi = hi.cwiseMax(q);
-  };
-  grow(sensor.heading - p.half_angle_rad);
-  grow(sensor.heading + p.half_angle_rad);
-  for (int k = 0; k < 4; ++k) {
-    const float axis = static_cast<float>(k) * (kPi / 2.0F);
-    if (std::fabs(wrap_angle(axis - sensor.heading)) <= p.half_angle_rad) grow(axis);
-  }
-}
-
-}  // namespace
 
 SonarReading cast_sonar(const GridView& world, const GridFrame& frame, const Pose2& sensor,
                         const SonarParams& p) noexcept {
   // A pose or a limit that is not a number hears nothing (and must not reach the float-to-int
   // conversions below); so does a sonar with no range.
-  if (!sensor.position.allFinite() || !std::isfinite(sensor.heading) || !(p.max_range_m > 0.0F) ||
-      !std::isfinite(p.max_range_m) || !(frame.resolution_m > 0.0F))
-    return {std::isfinite(p.max_range_m) ? p.max_range_m : 0.0F, false};
-  Vec2 lo, hi;
-  cone_bounds(sensor, p, lo, hi);
-  const CellXY c0 = frame.cell_of(lo), c1 = frame.cell_of(hi);
-  const std::int32_t x0 = std::max(c0.x, 0), y0 = std::max(c0.y, 0);
-  const std::int32_t x1 = std::min(c1.x, world.width - 1), y1 = std::min(c1.y, world.height - 1);
+  if (!detail::usable(frame, sensor, p.max_range_m)) return {std::isfinite(p.max_range_m) ? p.max_range_m : 0.0F, false};
+  const detail::CellBox box = detail::cone_box(frame, world.width, world.height, sensor, p.half_angle_rad, p.max_range_m);
   const Vec2 axis = direction(sensor.heading);
   const float cos_half = std::cos(p.half_angle_rad);
   const float res = frame.resolution_m;
   float best = p.max_range_m;
   bool echo = false;
-  for (std::int32_t y = y0; y <= y1; ++y) {
-    for (std::int32_t x = x0; x <= x1; ++x) {
+  for (std::int32_t y = box.y0; y <= box.y1; ++y) {
+    for (std::int32_t x = box.x0; x <= box.x1; ++x) {
       if (world.cells[world.index({x, y})] != cost::lethal) continue;
       const Vec2 centre = frame.center_of({x, y});
       const Vec2 to_centre = centre - sensor.position;

@@ -16,6 +16,7 @@
 
 #include "alloc_counter.hpp"
 #include "fastnav/core/planner.hpp"
+#include "fastnav/core/occupancy.hpp"
 #include "fastnav/core/sonar.hpp"
 
 using namespace fastnav::core;
@@ -279,4 +280,29 @@ TEST_CASE("no-alloc: sonar casting and simulation allocate nothing", "[alloc]") 
   const AllocCounts counts = stop_counting();
   CHECK(counts.total() == 0);
   CHECK(checksum > 0.0F);
+}
+
+TEST_CASE("no-alloc: integrating sonar readings into the occupancy grid allocates nothing", "[alloc]") {
+  static Grid<80, 60> room;
+  static OccupancyGrid<80, 60> occupancy;
+  static CellList<2048> changes;
+  REQUIRE(room.resize(80, 60, cost::free_space) == GridStatus::ok);
+  for (std::int32_t y = 0; y < 60; ++y) room.set({70, y}, cost::lethal);
+  const GridFrame frame{0.1F, Vec2::Zero()};
+  const SonarParams params;
+  Random rng(12);
+  std::uint32_t updated = 0;
+  start_counting();
+  REQUIRE(occupancy.reset(80, 60));
+  for (int sweep = 0; sweep < 50; ++sweep) {
+    const Pose2 robot{Vec2{2.0F + 0.05F * static_cast<float>(sweep), 3.0F}, 0.1F};
+    CellSpan span = changes.span();
+    for (const SonarMount& mount : kPioneer2dxFrontRing) {
+      const Pose2 sensor = compose(robot, mount.pose());
+      updated += occupancy.integrate(frame, sensor, simulate_sonar(room.view(), frame, sensor, params, rng), params, span);
+    }
+  }
+  const AllocCounts counts = stop_counting();
+  CHECK(counts.total() == 0);
+  CHECK(updated > 1000);
 }

@@ -1,0 +1,65 @@
+#include "fastnav/core/occupancy.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "cone.hpp"
+
+namespace fastnav::core {
+
+bool OccupancyGridBase::reset(std::int32_t width, std::int32_t height) noexcept {
+  if (width <= 0 || height <= 0) return false;
+  const auto cells = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  if (cells > capacity_) return false;
+  width_ = width;
+  height_ = height;
+  for (std::size_t i = 0; i < cells; ++i) cells_[i] = 0;
+  return true;
+}
+
+std::uint32_t OccupancyGridBase::integrate(const GridFrame& frame, const Pose2& sensor, const SonarReading& reading,
+                                           const SonarParams& sonar, CellSpan& changed) noexcept {
+  if (!detail::usable(frame, sensor, sonar.max_range_m) || !std::isfinite(reading.range_m)) return 0;
+  const float res = frame.resolution_m;
+  const float half_cell = 0.5F * res;
+  const float echo = std::clamp(reading.range_m, 0.0F, sonar.max_range_m);
+  // An echo comes from the face of a cell, whose centre lies half a cell further on.
+  const float arc_centre = echo + half_cell;
+  const float reach = reading.echo ? arc_centre + model_.arc_half_width_m : sonar.max_range_m;
+  // A cell is passed through when all of it lies before the echo (before max range, no echo).
+  const float free_until = (reading.echo ? echo : sonar.max_range_m) + 1e-4F;
+
+  const detail::CellBox box = detail::cone_box(frame, width_, height_, sensor, sonar.half_angle_rad, reach);
+  const Vec2 axis = direction(sensor.heading);
+  const float cos_half = std::cos(sonar.half_angle_rad);
+  const float sin2_half = 1.0F - cos_half * cos_half;
+  std::uint32_t updated = 0;
+  for (std::int32_t y = box.y0; y <= box.y1; ++y) {
+    for (std::int32_t x = box.x0; x <= box.x1; ++x) {
+      const Vec2 u = frame.center_of({x, y}) - sensor.position;
+      const float d = u.norm();
+      if (d > reach || d < 1e-6F) continue;
+      const float cos_t = u.dot(axis) / d;
+      if (cos_t < cos_half) continue;
+      // Weight by the angle from the axis: 1 on it, edge_weight at the cone's edge.
+      const float off_axis = std::min(1.0F, (1.0F - cos_t * cos_t) / sin2_half);
+      const float weight = 1.0F - (1.0F - model_.edge_weight) * off_axis;
+      int delta = 0;
+      if (reading.echo && std::fabs(d - arc_centre) <= model_.arc_half_width_m) {
+        delta = std::max(1, static_cast<int>(std::lround(model_.hit * weight)));
+      } else if (d + half_cell <= free_until) {
+        delta = std::min(-1, static_cast<int>(std::lround(model_.miss * weight)));
+      } else {
+        continue;
+      }
+      LogOdds& cell = cells_[index({x, y})];
+      const LogOdds before = cell;
+      cell = static_cast<LogOdds>(std::clamp(before + delta, int{model_.clamp_min}, int{model_.clamp_max}));
+      ++updated;
+      if (classify(before) != classify(cell)) changed.push({x, y});
+    }
+  }
+  return updated;
+}
+
+}  // namespace fastnav::core
