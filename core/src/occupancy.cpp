@@ -34,13 +34,17 @@ std::uint32_t OccupancyGridBase::integrate(const GridFrame& frame, const Pose2& 
   const float cos_half = std::cos(sonar.half_angle_rad);
   const float sin2_half = 1.0F - cos_half * cos_half;
   std::uint32_t updated = 0;
+  const float reach2 = reach * reach;
+  const float cos2_half = cos_half * cos_half;
   for (std::int32_t y = box.y0; y <= box.y1; ++y) {
     for (std::int32_t x = box.x0; x <= box.x1; ++x) {
       const Vec2 u = frame.center_of({x, y}) - sensor.position;
-      const float d = u.norm();
-      if (d > reach || d < 1e-6F) continue;
-      const float cos_t = u.dot(axis) / d;
-      if (cos_t < cos_half) continue;
+      // Reach and cone tests on squares first: most cells of the box fail one, with no sqrt.
+      const float d2 = u.squaredNorm();
+      const float along = u.dot(axis);
+      if (d2 > reach2 || d2 < 1e-12F || along <= 0.0F || along * along < cos2_half * d2) continue;
+      const float d = std::sqrt(d2);
+      const float cos_t = along / d;
       // Weight by the angle from the axis: 1 on it, edge_weight at the cone's edge.
       const float off_axis = std::min(1.0F, (1.0F - cos_t * cos_t) / sin2_half);
       const float weight = 1.0F - (1.0F - model_.edge_weight) * off_axis;
