@@ -19,6 +19,8 @@ class OpenList {
       : keys_(keys), cells_(cells), pos_(pos) {}
 
   bool empty() const noexcept { return !has_front_ && size_ == 0; }
+  /// No room for one more cell: push() would need a heap slot that is not there.
+  bool full(std::size_t capacity) const noexcept { return size_ == capacity; }
 
   /// Adds a cell that is not in the list. O(log n).
   [[gnu::always_inline]] inline void push(std::uint64_t key, std::uint32_t cell) noexcept {

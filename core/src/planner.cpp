@@ -63,7 +63,9 @@ struct Relax {
   std::uint16_t id;
   CellXY goal;
   std::uint32_t weight_q8;
+  std::size_t open_capacity;
   std::uint32_t g_from = 0;
+  bool open_full = false;
 
   [[gnu::always_inline]] inline void operator()(std::uint32_t v, std::uint32_t step_cost, std::uint16_t dir,
                                                 std::int32_t vx, std::int32_t vy) noexcept {
@@ -71,10 +73,15 @@ struct Relax {
     const std::uint16_t mv = mark[v];
     const bool seen = (mv >> 4) == id;
     if (seen && gv >= g[v]) return;
+    const bool in_open = seen && (mv & kClosedBit) == 0;
+    if (!in_open && open.full(open_capacity)) {
+      open_full = true;
+      return;
+    }
     g[v] = gv;
     mark[v] = static_cast<std::uint16_t>((id << 4) | dir);
     const std::uint64_t key = key_of<H>(vx, vy, gv, goal, weight_q8);
-    if (seen && (mv & kClosedBit) == 0) {
+    if (in_open) {
       open.decrease(key, v);
     } else {
       open.push(key, v);
@@ -97,6 +104,7 @@ const char* to_string(PlanStatus s) noexcept {
     case PlanStatus::map_too_large: return "map_too_large";
     case PlanStatus::bad_options: return "bad_options";
     case PlanStatus::cost_overflow: return "cost_overflow";
+    case PlanStatus::open_list_full: return "open_list_full";
   }
   return "unknown";
 }
@@ -176,7 +184,7 @@ PlanResult PlannerBase::search(const GridView& grid, std::uint32_t start, std::u
   mark[start] = open_mark;
   const CellXY start_xy = grid.cell(start);
   open.push(key_of<H>(start_xy.x, start_xy.y, 0, goal_xy, weight_q8), start);
-  Relax<H> relax{g, mark, open, id, goal_xy, weight_q8};
+  Relax<H> relax{g, mark, open, id, goal_xy, weight_q8, open_capacity_};
   const std::uint32_t budget = options.max_expansions != 0 ? options.max_expansions : 0xFFFFFFFFU;
   // Any step costs at most this, so a cell with g below kMaxExpandableG cannot overflow a neighbour.
   constexpr std::uint32_t kMaxExpandableG = 0xFFFFFFFFU - step::enter_cost(step::diagonal, cost::max_level);
@@ -221,6 +229,10 @@ PlanResult PlannerBase::search(const GridView& grid, std::uint32_t start, std::u
       if (cs && ce) {
         if (const std::uint32_t c = diagonal_[cells[so + 1]]) relax(so + 1, c, 7, ux + 1, uy + 1);
       }
+    }
+    if (relax.open_full) {
+      r.status = PlanStatus::open_list_full;
+      return r;
     }
   }
   if ((mark[goal] >> 4) != id || (mark[goal] & kClosedBit) == 0) {

@@ -147,5 +147,36 @@ TEST_CASE("reference: a planner of odd capacity plans like any other") {
   const auto r = odd_planner.plan(odd_grid.view(), {0, 0}, {48, 2}, PlanOptions{}, path);
   REQUIRE(r.status == PlanStatus::found);
   CHECK(r.cost_units == 46 * S + 2 * D);
-  CHECK(PlannerBase::bytes_per_cell == 22);
+  CHECK(PlannerBase::bytes_per_cell + PlannerBase::bytes_per_open_slot == 22);
+  CHECK(FastAStar<49, 3>::storage_bytes == 51 * 5 * 22);
+}
+
+TEST_CASE("reference: a small open list fills up and says so; a large enough one is exact") {
+  // A 30 x 30 free room searched by Dijkstra: the frontier grows to about 2 * 30 cells.
+  static Grid<30, 30> room;
+  static FastAStar<30, 30, 16> tiny;
+  static FastAStar<30, 30, 256> enough;
+  static FastAStar<30, 30> full;
+  REQUIRE(room.resize(30, 30) == GridStatus::ok);
+  PlanOptions dijkstra;
+  dijkstra.weight = 0.0F;
+  PathSpan path = buffer.span();
+  auto r = tiny.plan(room.view(), {0, 0}, {29, 29}, dijkstra, path);
+  CHECK(r.status == PlanStatus::open_list_full);
+  CHECK(path.size == 0);
+  CHECK(tiny.open_capacity() == 16);
+  PathBuffer<1024> big;
+  PathSpan p1 = big.span();
+  const auto a = enough.plan(room.view(), {0, 0}, {29, 29}, dijkstra, p1);
+  PathSpan p2 = big.span();
+  const auto b = full.plan(room.view(), {0, 0}, {29, 29}, dijkstra, p2);
+  REQUIRE(a.status == PlanStatus::found);
+  REQUIRE(b.status == PlanStatus::found);
+  CHECK(a.cost_units == 29 * D);
+  CHECK(a.expansions == b.expansions);
+  // A short query keeps few cells open: the same small list is plenty, and exact.
+  r = tiny.plan(room.view(), {0, 0}, {3, 3}, PlanOptions{}, path);
+  REQUIRE(r.status == PlanStatus::found);
+  CHECK(r.cost_units == 3 * D);
+  CHECK(FastAStar<30, 30, 16>::storage_bytes == 32 * 32 * 10 + 16 * 12);
 }

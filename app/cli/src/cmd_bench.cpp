@@ -31,7 +31,8 @@ struct Column {
 
 double ratio(double a, double b) { return b > 0 ? a / b : 0.0; }
 
-constexpr std::size_t kBytesPerCell = sizeof(core::Cost) + core::PlannerBase::bytes_per_cell;
+// The grid's byte and the planner's share of each cell (its open list holds every cell here).
+constexpr std::size_t kBytesPerCell = sizeof(core::Cost) + WorkPlanner::storage_bytes / WorkPlanner::capacity;
 
 }  // namespace
 
@@ -141,8 +142,7 @@ int bench_command(const BenchArgs& args) {
                 ratio(t.median, ft.median), ft.median);
     if (boost) std::printf("  Boost graph built once in %.1f ms (not in the per-query times)\n", boost_build_ms);
     std::printf("  cost disagreements between planners: %zu\n", disagreements);
-    std::printf("  fastnav memory: %zu bytes per cell (grid 1 + planner %zu)\n", kBytesPerCell,
-                core::PlannerBase::bytes_per_cell);
+    std::printf("  fastnav memory: %zu bytes per cell (grid 1 + planner %zu)\n", kBytesPerCell, kBytesPerCell - 1);
   }
   return disagreements == 0 ? 0 : 1;
 }

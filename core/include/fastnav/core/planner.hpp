@@ -63,6 +63,7 @@ enum class PlanStatus : std::uint8_t {
   map_too_large,          ///< the map needs more cells than the planner's capacity
   bad_options,            ///< weight negative, not finite or above 255
   cost_overflow,          ///< a path cost passed 2^32 - 1 units
+  open_list_full,         ///< more cells were open at once than the planner's OpenCapacity
 };
 
 /// Names as used on the command line and in JSON. O(1); static strings, nothing allocated.
@@ -110,14 +111,17 @@ class PlannerBase {
 
   /// Padded cells (map cells plus a one-cell border) this planner can search.
   std::size_t capacity_cells() const noexcept { return capacity_; }
-  /// Planner bytes per padded cell: g (4), marker (2), open-list key (8), slot cell (4), slot index (4).
-  static constexpr std::size_t bytes_per_cell =
-      sizeof(std::uint32_t) + sizeof(std::uint16_t) + sizeof(std::uint64_t) + 2 * sizeof(std::uint32_t);
+  /// Cells that may be open at once (the heap's slots; one more fits in the front slot).
+  std::size_t open_capacity() const noexcept { return open_capacity_; }
+  /// Bytes per padded cell: g (4), marker (2), heap slot of the cell (4).
+  static constexpr std::size_t bytes_per_cell = sizeof(std::uint32_t) + sizeof(std::uint16_t) + sizeof(std::uint32_t);
+  /// Bytes per open-list slot: key (8), cell (4).
+  static constexpr std::size_t bytes_per_open_slot = sizeof(std::uint64_t) + sizeof(std::uint32_t);
 
  protected:
   PlannerBase(std::uint32_t* g, std::uint16_t* mark, std::uint64_t* keys, std::uint32_t* slots, std::uint32_t* pos,
-              std::size_t capacity) noexcept
-      : g_(g), mark_(mark), keys_(keys), slots_(slots), pos_(pos), capacity_(capacity) {}
+              std::size_t capacity, std::size_t open_capacity) noexcept
+      : g_(g), mark_(mark), keys_(keys), slots_(slots), pos_(pos), capacity_(capacity), open_capacity_(open_capacity) {}
   ~PlannerBase() = default;
 
  private:
@@ -132,6 +136,7 @@ class PlannerBase {
   std::uint32_t* slots_;  // open list: cell of each heap slot
   std::uint32_t* pos_;    // open list: heap slot of each open cell
   std::size_t capacity_;
+  std::size_t open_capacity_;
   std::uint16_t search_id_ = 0;
   Cost unknown_as_ = cost::lethal;
   bool tables_ready_ = false;
@@ -141,27 +146,39 @@ class PlannerBase {
 
 namespace detail {
 // Storage comes first among FastAStar's bases, so it exists before PlannerBase points at it.
-template <std::size_t Cells>
+template <std::size_t Cells, std::size_t OpenSlots>
 struct PlannerStorage {  // widest first, so no padding between the arrays
-  std::array<std::uint64_t, Cells> keys{};
+  std::array<std::uint64_t, OpenSlots> keys{};
   std::array<std::uint32_t, Cells> g{};
-  std::array<std::uint32_t, Cells> slots{};
+  std::array<std::uint32_t, OpenSlots> slots{};
   std::array<std::uint32_t, Cells> pos{};
   std::array<std::uint16_t, Cells> mark{};
 };
 }  // namespace detail
 
-/// FastAStar<MaxWidth, MaxHeight>: a planner for maps up to that size, storage inside the object
-/// ((MaxWidth+2)*(MaxHeight+2)*bytes_per_cell bytes: put large ones in static storage).
-template <std::int32_t MaxWidth, std::int32_t MaxHeight>
-class FastAStar final : private detail::PlannerStorage<Grid<MaxWidth, MaxHeight>::capacity_padded>, public PlannerBase {
-  using Storage = detail::PlannerStorage<Grid<MaxWidth, MaxHeight>::capacity_padded>;
+/// FastAStar<MaxWidth, MaxHeight, OpenCapacity>: a planner for maps up to that size, storage
+/// inside the object: bytes_per_cell per padded cell plus bytes_per_open_slot per open slot.
+/// OpenCapacity defaults to every cell, so the open list can never fill; a smaller one (a
+/// microcontroller's RAM) makes plan() answer open_list_full when more cells are open at once.
+/// Put large planners in static storage.
+template <std::int32_t MaxWidth, std::int32_t MaxHeight,
+          std::size_t OpenCapacity = Grid<MaxWidth, MaxHeight>::capacity_padded>
+class FastAStar final : private detail::PlannerStorage<Grid<MaxWidth, MaxHeight>::capacity_padded, OpenCapacity>,
+                        public PlannerBase {
+  using Storage = detail::PlannerStorage<Grid<MaxWidth, MaxHeight>::capacity_padded, OpenCapacity>;
+  static_assert(OpenCapacity >= 1, "the open list needs a slot");
 
  public:
   static constexpr std::size_t capacity = Grid<MaxWidth, MaxHeight>::capacity_padded;
-  static_assert(sizeof(Storage) - capacity * bytes_per_cell < alignof(Storage), "bytes_per_cell must describe the storage");
+  static constexpr std::size_t open_slots = OpenCapacity;
+  /// The whole planner, in bytes.
+  static constexpr std::size_t storage_bytes = capacity * bytes_per_cell + open_slots * bytes_per_open_slot;
+  static_assert(sizeof(Storage) - storage_bytes < alignof(Storage), "the byte counts must describe the storage");
   /// O(capacity): zero-fills the storage. Allocates nothing.
-  FastAStar() noexcept : Storage(), PlannerBase(Storage::g.data(), Storage::mark.data(), Storage::keys.data(), Storage::slots.data(), Storage::pos.data(), capacity) {}
+  FastAStar() noexcept
+      : Storage(),
+        PlannerBase(Storage::g.data(), Storage::mark.data(), Storage::keys.data(), Storage::slots.data(),
+                    Storage::pos.data(), capacity, OpenCapacity) {}
 };
 
 }  // namespace fastnav::core
