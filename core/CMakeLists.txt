@@ -3,7 +3,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 add_library(fastnav_core STATIC
   src/planner.cpp
   src/sonar.cpp
-  src/occupancy.cpp)
+  src/occupancy.cpp
+  src/costmap.cpp)
 add_library(fastnav::core ALIAS fastnav_core)
 target_include_directories(fastnav_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_options(fastnav_core PRIVATE -fno-exceptions -fno-rtti)

@@ -16,6 +16,7 @@
 
 #include "alloc_counter.hpp"
 #include "fastnav/core/planner.hpp"
+#include "fastnav/core/costmap.hpp"
 #include "fastnav/core/occupancy.hpp"
 #include "fastnav/core/sonar.hpp"
 
@@ -305,4 +306,35 @@ TEST_CASE("no-alloc: integrating sonar readings into the occupancy grid allocate
   const AllocCounts counts = stop_counting();
   CHECK(counts.total() == 0);
   CHECK(updated > 1000);
+}
+
+TEST_CASE("no-alloc: building and updating the costmap allocates nothing", "[alloc]") {
+  static Grid<80, 60> known;
+  static Grid<80, 60> world;
+  static OccupancyGrid<80, 60> occupancy;
+  static Costmap<80, 60> costmap;
+  static CellList<2048> occ_changes, cost_changes;
+  REQUIRE(known.resize(80, 60) == GridStatus::ok);
+  REQUIRE(world.resize(80, 60) == GridStatus::ok);
+  for (std::int32_t y = 20; y < 30; ++y) world.set({40, y}, cost::lethal);
+  const GridFrame frame{0.1F, Vec2::Zero()};
+  const SonarParams sonar;
+  Random rng(13);
+  std::uint32_t flips = 0;
+  start_counting();
+  REQUIRE(occupancy.reset(80, 60));
+  REQUIRE(costmap.reset(known.view(), frame, CostmapParams{}) == CostmapStatus::ok);
+  for (int sweep = 0; sweep < 30; ++sweep) {
+    const Pose2 robot{Vec2{2.0F, 2.5F}, 0.0F};
+    CellSpan occ = occ_changes.span();
+    for (const SonarMount& mount : kPioneer2dxFrontRing) {
+      const Pose2 sensor = compose(robot, mount.pose());
+      occupancy.integrate(frame, sensor, simulate_sonar(world.view(), frame, sensor, sonar, rng), sonar, occ);
+    }
+    CellSpan costs = cost_changes.span();
+    flips += costmap.update(occupancy, occ, costs);
+  }
+  const AllocCounts counts = stop_counting();
+  CHECK(counts.total() == 0);
+  CHECK(flips > 0);
 }
