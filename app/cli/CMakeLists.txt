@@ -8,7 +8,8 @@ add_library(fastnav_cli STATIC
   src/workspace.cpp
   src/cmd_scen.cpp
   src/cmd_bench.cpp
-  src/cmd_demo.cpp)
+  src/cmd_demo.cpp
+  src/cmd_occupancy_eval.cpp)
 add_library(fastnav::cli ALIAS fastnav_cli)
 target_include_directories(fastnav_cli PUBLIC include PRIVATE src)
 target_compile_definitions(fastnav_cli PRIVATE FASTNAV_DEFAULT_DATA_DIR="${FASTNAV_SHARED_DIR}/movingai")

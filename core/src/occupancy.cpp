@@ -33,6 +33,7 @@ std::uint32_t OccupancyGridBase::integrate(const GridFrame& frame, const Pose2& 
   const Vec2 axis = direction(sensor.heading);
   const float cos_half = std::cos(sonar.half_angle_rad);
   const float sin2_half = 1.0F - cos_half * cos_half;
+  const float hit_limit = model_.hit_fraction * model_.hit_fraction;
   std::uint32_t updated = 0;
   const float reach2 = reach * reach;
   const float cos2_half = cos_half * cos_half;
@@ -50,6 +51,7 @@ std::uint32_t OccupancyGridBase::integrate(const GridFrame& frame, const Pose2& 
       const float weight = 1.0F - (1.0F - model_.edge_weight) * off_axis;
       int delta = 0;
       if (reading.echo && std::fabs(d - arc_centre) <= model_.arc_half_width_m) {
+        if (off_axis > hit_limit) continue;  // an echo says little about the cone's flanks
         delta = std::max(1, static_cast<int>(std::lround(model_.hit * weight)));
       } else if (d + half_cell <= free_until) {
         delta = std::min(-1, static_cast<int>(std::lround(model_.miss * weight)));

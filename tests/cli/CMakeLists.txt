@@ -22,3 +22,4 @@ endif()
 add_test(NAME "cli: malformed and missing inputs exit 2 with a message"
          COMMAND ${check} bad-input ${CMAKE_CURRENT_SOURCE_DIR}/data)
 add_test(NAME "cli: usage errors exit 2" COMMAND ${check} usage)
+add_test(NAME "cli: occupancy-eval reaches its targets on both worlds" COMMAND ${check} occupancy-eval)

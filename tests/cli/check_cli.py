@@ -90,6 +90,26 @@ def bad_input(fastnav, data):
         fail("a wrong published optimum must be reported as a mismatch with exit 1", p)
 
 
+def occupancy_eval(fastnav):
+    # Deterministic for a seed: behaviour, not timing. The targets on both worlds.
+    for world in ("room", "office"):
+        p = run(fastnav, "occupancy-eval", "--world", world, "--seed", "1", "--json")
+        if p.returncode != 0:
+            fail(f"occupancy-eval --world {world} exited non-zero", p)
+        j = json_of(p)
+        for key in ("occupied_precision", "occupied_recall", "false_lethal_cells", "sweeps_to_clear",
+                    "update_median_us", "update_p99_us"):
+            if key not in j:
+                fail(f"key {key} missing", p)
+        if not (j["occupied_precision"] >= 0.9 and j["occupied_recall"] >= 0.9):
+            fail(f"{world}: precision and recall must reach 0.9", p)
+        if j["sweeps_to_clear"] is None or not (1 <= j["sweeps_to_clear"] <= 15):
+            fail(f"{world}: a removed box must clear within 15 sweeps", p)
+    p = run(fastnav, "occupancy-eval", "--world", "garage")
+    if p.returncode != 2:
+        fail("an unknown world is a usage error", p)
+
+
 def usage(fastnav):
     for args in ([], ["frobnicate"], ["scen"], ["scen", "a.map", "a.scen", "--heuristic", "nope"],
                  ["scen", "a.map", "a.scen", "--weight", "-1"], ["scen", "a.map", "a.scen", "--weight", "nan"],
@@ -109,5 +129,5 @@ def usage(fastnav):
 if __name__ == "__main__":
     fastnav, what, *rest = sys.argv[1:]
     {"scen-json": scen_json, "scen-sweep": scen_sweep, "bench-json": bench_json,
-     "bad-input": bad_input, "usage": usage}[what](fastnav, *rest)
+     "bad-input": bad_input, "usage": usage, "occupancy-eval": occupancy_eval}[what](fastnav, *rest)
     print("ok")

@@ -84,10 +84,19 @@ int run(int argc, char** argv) {
       ->check(number_in(0.0, 1e6, "a number of seconds from 0 to 1e6"));
   d->callback([&] { rc = demo_command(demo); });
 
+  OccupancyEvalArgs occ;
+  auto* o = app.add_subcommand("occupancy-eval", "drive a scripted route through a built-in world and score the sonar occupancy grid");
+  o->add_option("--world", occ.world, "room (the paper's 6 m x 8 m room, default) or office")
+      ->check(CLI::IsMember({"room", "office"}));
+  o->add_option("--seed", occ.seed, "seed of the sonar noise");
+  o->add_flag("--json", occ.json, "print one JSON object");
+  o->callback([&] { rc = occupancy_eval_command(occ); });
+
   if (argc > 1 && argv[1][0] != '-' && app.get_subcommands([&](CLI::App* c) { return c->check_name(argv[1]); }).empty()) {
-    std::fprintf(stderr, "fastnav: unknown command '%s' (commands: scen, bench, demo; see --help)\n", argv[1]);
+    std::fprintf(stderr, "fastnav: unknown command '%s' (commands: scen, bench, demo, occupancy-eval; see --help)\n", argv[1]);
     return 2;
   }
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

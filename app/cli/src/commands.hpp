@@ -1,5 +1,6 @@
 #pragma once
 // The tool's commands; cli.cpp parses the command line into these arguments.
+#include <cstdint>
 #include <string>
 
 #include "fastnav/core/planner.hpp"
@@ -30,5 +31,12 @@ struct DemoArgs {
   double textbook_budget_s = 10.0;
 };
 int demo_command(const DemoArgs& args);
+
+struct OccupancyEvalArgs {
+  std::string world = "room";
+  std::uint64_t seed = 1;
+  bool json = false;
+};
+int occupancy_eval_command(const OccupancyEvalArgs& args);
 
 }  // namespace fastnav::cli

@@ -26,10 +26,14 @@ enum class CellState : std::uint8_t { unknown, free_space, occupied };
 
 /// Parameters of the inverse model (defaults for the Pioneer 2DX at 10 cm cells).
 struct InverseSonarModel {
-  float arc_half_width_m = 0.05F;  ///< cells within this of the echo range are on the occupied arc
-  LogOdds hit = 9;                 ///< evidence of one echo for a cell on the beam axis (0.9 nat)
-  LogOdds miss = -4;               ///< evidence of one pass through a cell on the axis (-0.4 nat)
+  // Tuned with `fastnav occupancy-eval` (room and office, seeds 1-4): precision 0.94-0.95,
+  // recall 0.98-0.99. A wide arc or a strong hit marks the free cells in front of walls seen
+  // obliquely (the echo comes from the cone's edge, the arc's middle is in free space).
+  float arc_half_width_m = 0.03F;  ///< cells within this of the echo's cell are on the occupied arc
+  LogOdds hit = 6;                 ///< evidence of one echo for a cell on the beam axis (0.6 nat)
+  LogOdds miss = -10;              ///< evidence of one pass through a cell on the axis (-1 nat)
   float edge_weight = 0.25F;       ///< the weight at the cone's edge (1 on the axis, quadratic between)
+  float hit_fraction = 0.15F;      ///< echoes mark only cells within this fraction of the half-angle
   LogOdds clamp_min = -30;         ///< p >= 0.05: a free cell can be marked again within a few echoes
   LogOdds clamp_max = 30;          ///< p <= 0.95: an obstacle can be cleared within a few passes
   LogOdds occupied_at = 10;        ///< log-odds at or above: occupied
