@@ -101,6 +101,15 @@ TEST_CASE("costmap: sensed obstacles come and go incrementally, exactly as a reb
         const auto i = static_cast<std::size_t>(y * 50 + x);
         if (before[i] != costmap.at({x, y})) REQUIRE(listed[i]);  // every change is listed
       }
+    // Only the inflation disks of the changed occupancy cells were touched.
+    for (std::uint32_t i = 0; i < costs.size; ++i) {
+      bool near_a_change = false;
+      for (std::uint32_t k = 0; k < occ.size && !near_a_change; ++k) {
+        const std::int32_t dx = costs.data[i].x - occ.data[k].x, dy = costs.data[i].y - occ.data[k].y;
+        near_a_change = dx * dx + dy * dy <= 4 * 4 + 2 * 2;  // within 4.5 cells
+      }
+      REQUIRE(near_a_change);
+    }
     if (step % 10 == 9) check_all();
   }
   check_all();
