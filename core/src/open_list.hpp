@@ -14,13 +14,13 @@ class OpenList {
   static constexpr std::size_t arity = 4;
   static constexpr std::uint32_t in_front = 0xFFFFFFFFU;  // pos_ value of the front slot's cell
 
-  /// keys and cells: one slot per open cell; pos: one per cell (the slot of an open cell).
-  OpenList(std::uint64_t* keys, std::uint32_t* cells, std::uint32_t* pos) noexcept
-      : keys_(keys), cells_(cells), pos_(pos) {}
+  /// keys and cells: `capacity` heap slots; pos: one per cell (the slot of an open cell).
+  OpenList(std::uint64_t* keys, std::uint32_t* cells, std::uint32_t* pos, std::size_t capacity) noexcept
+      : keys_(keys), cells_(cells), pos_(pos), capacity_(capacity) {}
 
   bool empty() const noexcept { return !has_front_ && size_ == 0; }
   /// No room for one more cell: push() would need a heap slot that is not there.
-  bool full(std::size_t capacity) const noexcept { return size_ == capacity; }
+  bool full() const noexcept { return size_ == capacity_; }
 
   /// Adds a cell that is not in the list. O(log n).
   [[gnu::always_inline]] inline void push(std::uint64_t key, std::uint32_t cell) noexcept {
@@ -137,6 +137,7 @@ class OpenList {
   std::uint64_t* keys_;
   std::uint32_t* cells_;
   std::uint32_t* pos_;
+  std::size_t capacity_;
   std::size_t size_ = 0;
   std::uint64_t front_key_ = 0;
   std::uint32_t front_cell_ = 0;

@@ -1,7 +1,5 @@
 #include "fastnav/core/planner.hpp"
 
-#include <cmath>
-
 #include "open_list.hpp"
 
 namespace fastnav::core {
@@ -12,43 +10,11 @@ constexpr std::uint16_t kClosedBit = 0x8;
 constexpr std::uint16_t kDirMask = 0x7;
 constexpr std::uint32_t kNoCost = 0xFFFFFFFFU;
 
-// Heuristics on absolute cell differences, in step units.
-struct Manhattan {
-  static std::uint64_t h(std::uint32_t dx, std::uint32_t dy) noexcept { return std::uint64_t{step::straight} * (dx + dy); }
-};
-struct Chebyshev {
-  static std::uint64_t h(std::uint32_t dx, std::uint32_t dy) noexcept {
-    return std::uint64_t{step::straight} * (dx > dy ? dx : dy);
-  }
-};
-struct Octile {
-  static std::uint64_t h(std::uint32_t dx, std::uint32_t dy) noexcept {
-    const std::uint32_t lo = dx < dy ? dx : dy;
-    const std::uint32_t hi = dx < dy ? dy : dx;
-    return std::uint64_t{step::straight} * hi + std::uint64_t{step::diagonal - step::straight} * lo;
-  }
-};
-struct Euclidean {
-  static std::uint64_t h(std::uint32_t dx, std::uint32_t dy) noexcept {
-    const double d = std::sqrt(static_cast<double>(dx) * dx + static_cast<double>(dy) * dy);
-    return static_cast<std::uint64_t>(d * step::euclidean_units_per_cell);
-  }
-};
-struct SquaredEuclidean {
-  static std::uint64_t h(std::uint32_t dx, std::uint32_t dy) noexcept {
-    return std::uint64_t{step::straight} * (std::uint64_t{dx} * dx + std::uint64_t{dy} * dy);
-  }
-};
-
-constexpr std::uint32_t abs_diff(std::int32_t a, std::int32_t b) noexcept {
-  return a > b ? static_cast<std::uint32_t>(a - b) : static_cast<std::uint32_t>(b - a);
-}
-
 // Open-list key: f in the high half, ~g in the low half, so ties on f go to the larger g.
 template <class H>
 [[gnu::always_inline]] inline std::uint64_t key_of(std::int32_t x, std::int32_t y, std::uint32_t g, CellXY goal,
-                                                   std::uint32_t weight_q8) noexcept {
-  const std::uint64_t f = g + ((H::h(abs_diff(x, goal.x), abs_diff(y, goal.y)) * weight_q8) >> 8);
+                                                   std::uint32_t wq) noexcept {
+  const std::uint64_t f = g + weighted(H::h(abs_diff(x, goal.x), abs_diff(y, goal.y)), wq);
   return ((f < kNoCost ? f : kNoCost) << 32) | ~g;
 }
 
@@ -62,8 +28,7 @@ struct Relax {
   detail::OpenList& open;
   std::uint16_t id;
   CellXY goal;
-  std::uint32_t weight_q8;
-  std::size_t open_capacity;
+  std::uint32_t wq;
   std::uint32_t g_from = 0;
   bool open_full = false;
 
@@ -74,13 +39,13 @@ struct Relax {
     const bool seen = (mv >> 4) == id;
     if (seen && gv >= g[v]) return;
     const bool in_open = seen && (mv & kClosedBit) == 0;
-    if (!in_open && open.full(open_capacity)) {
+    if (!in_open && open.full()) {
       open_full = true;
       return;
     }
     g[v] = gv;
     mark[v] = static_cast<std::uint16_t>((id << 4) | dir);
-    const std::uint64_t key = key_of<H>(vx, vy, gv, goal, weight_q8);
+    const std::uint64_t key = key_of<H>(vx, vy, gv, goal, wq);
     if (in_open) {
       open.decrease(key, v);
     } else {
@@ -143,11 +108,11 @@ PlanResult PlannerBase::plan(const GridView& grid, CellXY start, CellXY goal, co
   const std::uint32_t t = grid.index(goal);
   const bool eight = options.connectivity == Connectivity::eight;
   switch (options.heuristic) {
-    case Heuristic::manhattan: return eight ? search<Manhattan, true>(grid, s, t, options, path) : search<Manhattan, false>(grid, s, t, options, path);
-    case Heuristic::chebyshev: return eight ? search<Chebyshev, true>(grid, s, t, options, path) : search<Chebyshev, false>(grid, s, t, options, path);
-    case Heuristic::octile: return eight ? search<Octile, true>(grid, s, t, options, path) : search<Octile, false>(grid, s, t, options, path);
-    case Heuristic::euclidean: return eight ? search<Euclidean, true>(grid, s, t, options, path) : search<Euclidean, false>(grid, s, t, options, path);
-    case Heuristic::squared_euclidean: return eight ? search<SquaredEuclidean, true>(grid, s, t, options, path) : search<SquaredEuclidean, false>(grid, s, t, options, path);
+    case Heuristic::manhattan: return eight ? search<heuristic::Manhattan, true>(grid, s, t, options, path) : search<heuristic::Manhattan, false>(grid, s, t, options, path);
+    case Heuristic::chebyshev: return eight ? search<heuristic::Chebyshev, true>(grid, s, t, options, path) : search<heuristic::Chebyshev, false>(grid, s, t, options, path);
+    case Heuristic::octile: return eight ? search<heuristic::Octile, true>(grid, s, t, options, path) : search<heuristic::Octile, false>(grid, s, t, options, path);
+    case Heuristic::euclidean: return eight ? search<heuristic::Euclidean, true>(grid, s, t, options, path) : search<heuristic::Euclidean, false>(grid, s, t, options, path);
+    case Heuristic::squared_euclidean: return eight ? search<heuristic::SquaredEuclidean, true>(grid, s, t, options, path) : search<heuristic::SquaredEuclidean, false>(grid, s, t, options, path);
   }
   return r.status = PlanStatus::bad_options, r;
 }
@@ -173,18 +138,18 @@ PlanResult PlannerBase::search(const GridView& grid, std::uint32_t start, std::u
   // one row for any 32-bit index, and the two (never taken, so free) corrections make it exact.
   const double inv_stride = 1.0 / stride;
   const CellXY goal_xy = grid.cell(goal);
-  const auto weight_q8 = static_cast<std::uint32_t>(options.weight * 256.0F);
+  const std::uint32_t wq = weight_q8(options.weight);
   const std::uint16_t id = next_search_id();
   const auto open_mark = static_cast<std::uint16_t>(id << 4);
   std::uint32_t* const g = g_;
   std::uint16_t* const mark = mark_;
-  detail::OpenList open(keys_, slots_, pos_);
+  detail::OpenList open(keys_, slots_, pos_, open_capacity_);
 
   g[start] = 0;
   mark[start] = open_mark;
   const CellXY start_xy = grid.cell(start);
-  open.push(key_of<H>(start_xy.x, start_xy.y, 0, goal_xy, weight_q8), start);
-  Relax<H> relax{g, mark, open, id, goal_xy, weight_q8, open_capacity_};
+  open.push(key_of<H>(start_xy.x, start_xy.y, 0, goal_xy, wq), start);
+  Relax<H> relax{g, mark, open, id, goal_xy, wq};
   const std::uint32_t budget = options.max_expansions != 0 ? options.max_expansions : 0xFFFFFFFFU;
   // Any step costs at most this, so a cell with g below kMaxExpandableG cannot overflow a neighbour.
   constexpr std::uint32_t kMaxExpandableG = 0xFFFFFFFFU - step::enter_cost(step::diagonal, cost::max_level);

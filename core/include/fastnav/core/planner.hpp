@@ -15,30 +15,9 @@
 #include <cstdint>
 
 #include "fastnav/core/grid.hpp"
+#include "fastnav/core/heuristics.hpp"
 
 namespace fastnav::core {
-
-enum class Connectivity : std::uint8_t { four = 4, eight = 8 };
-
-enum class Heuristic : std::uint8_t {
-  manhattan,          ///< |dx| + |dy|: admissible with 4-connectivity only
-  chebyshev,          ///< max(|dx|, |dy|): admissible with both
-  octile,             ///< max + (sqrt2 - 1) min: exact on a free 8-connected grid ("diagonal shortcut")
-  euclidean,          ///< sqrt(dx^2 + dy^2): admissible with both
-  squared_euclidean,  ///< dx^2 + dy^2 ("Euclidean without square"): not admissible; fast and greedy
-};
-
-/// True when `h` never overestimates with this connectivity (and cost levels only raise costs).
-constexpr bool is_admissible(Heuristic h, Connectivity c) noexcept {
-  switch (h) {
-    case Heuristic::manhattan: return c == Connectivity::four;
-    case Heuristic::chebyshev:
-    case Heuristic::octile:
-    case Heuristic::euclidean: return true;
-    case Heuristic::squared_euclidean: return false;
-  }
-  return false;
-}
 
 struct PlanOptions {
   Connectivity connectivity = Connectivity::eight;
