@@ -1,0 +1,1 @@
+# hal/pioneer: filled in by the protocol work

@@ -1,0 +1,1 @@
+# hal/posix: filled in by the posix backend work

@@ -1,0 +1,1 @@
+# host_sim: filled in by the simulator work

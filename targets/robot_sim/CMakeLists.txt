@@ -1,0 +1,1 @@
+# targets/robot_sim: fastnav-robot-sim
