@@ -1,1 +1,32 @@
-# host_sim: filled in by the simulator work
+# The host simulator: ground-truth world, Pioneer 2DX model, the in-process backend and the
+# robot side of the Pioneer protocol. Host code: it may use the heap, not in its per-step work.
+add_library(fastnav_host_sim STATIC
+  src/world.cpp
+  src/world_file.cpp
+  src/sonar_ring.cpp
+  src/pioneer_model.cpp
+  src/simulated_base.cpp
+  src/sip_from_model.cpp
+  src/robot_emulator.cpp)
+add_library(fastnav::host_sim ALIAS fastnav_host_sim)
+target_include_directories(fastnav_host_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE src)
+target_link_libraries(fastnav_host_sim
+  PUBLIC fastnav::core fastnav::hal fastnav::pioneer_protocol
+  PRIVATE fastnav::maps fastnav_warnings)
+
+if(FASTNAV_BUILD_TESTS)
+  add_executable(host_sim_tests
+    tests/test_world.cpp
+    tests/test_model_motion.cpp
+    tests/test_model_contact.cpp
+    tests/test_model_sonar.cpp
+    tests/test_simulated_base.cpp
+    tests/test_emulator_handshake.cpp
+    tests/test_emulator_commands.cpp
+    tests/test_emulator_link.cpp
+    tests/hexlog.cpp)
+  target_link_libraries(host_sim_tests PRIVATE fastnav_test_main fastnav::host_sim fastnav::maps fastnav_warnings)
+  target_include_directories(host_sim_tests PRIVATE tests)
+  target_compile_definitions(host_sim_tests PRIVATE FASTNAV_SHARED_DIR="${FASTNAV_SHARED_DIR}")
+  catch_discover_tests(host_sim_tests TEST_PREFIX "host_sim: ")
+endif()

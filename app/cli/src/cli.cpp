@@ -43,7 +43,7 @@ core::Heuristic heuristic_from(const std::string& name) {
 
 }  // namespace
 
-int run(int argc, char** argv) {
+int run(int argc, char** argv, const Platform& platform) {
   CLI::App app{"fastnav: fast A* navigation for a Pioneer 2DX-class robot"};
   app.require_subcommand(1);
   int rc = 0;
@@ -92,8 +92,19 @@ int run(int argc, char** argv) {
   o->add_flag("--json", occ.json, "print one JSON object");
   o->callback([&] { rc = occupancy_eval_command(occ); });
 
+  ProbeArgs probe;
+  auto* pr = app.add_subcommand("probe", "connect to a robot, report its identity, SIP rate and sonars; --drive moves it a little");
+  pr->add_option("--robot", probe.robot, "tcp:HOST:PORT (MobileSim, AMRISim, fastnav-robot-sim: port 8101) or serial:DEVICE[@BAUD]")
+      ->required()
+      ->option_text("ADDRESS");
+  pr->add_option("--seconds", probe.seconds, "seconds to watch the SIPs (default 3)")
+      ->check(number_in(0.1, 3600.0, "a number of seconds from 0.1 to 3600"));
+  pr->add_flag("--drive", probe.drive, "then drive 200 mm/s for 2 s, turn 20 deg/s for 2 s, stop, and report the odometry change");
+  pr->add_flag("--json", probe.json, "print one JSON object");
+  pr->callback([&] { rc = probe_command(probe, platform); });
+
   if (argc > 1 && argv[1][0] != '-' && app.get_subcommands([&](CLI::App* c) { return c->check_name(argv[1]); }).empty()) {
-    std::fprintf(stderr, "fastnav: unknown command '%s' (commands: scen, bench, demo, occupancy-eval; see --help)\n", argv[1]);
+    std::fprintf(stderr, "fastnav: unknown command '%s' (commands: scen, bench, demo, occupancy-eval, probe; see --help)\n", argv[1]);
     return 2;
   }
 

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <string>
 
+#include "fastnav/cli/platform.hpp"
 #include "fastnav/core/planner.hpp"
 
 namespace fastnav::cli {
@@ -38,5 +39,13 @@ struct OccupancyEvalArgs {
   bool json = false;
 };
 int occupancy_eval_command(const OccupancyEvalArgs& args);
+
+struct ProbeArgs {
+  std::string robot;     ///< tcp:HOST:PORT or serial:DEVICE[@BAUD]
+  double seconds = 3.0;  ///< how long to watch the SIPs before driving
+  bool drive = false;
+  bool json = false;
+};
+int probe_command(const ProbeArgs& args, const Platform& platform);
 
 }  // namespace fastnav::cli

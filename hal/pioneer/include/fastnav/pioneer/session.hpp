@@ -1,0 +1,107 @@
+#pragma once
+// The client side of one Pioneer connection, as a protocol state machine over bytes: the
+// SYNC0/1/2 handshake with retries, OPEN, the commands, keep-alive PULSE, the controller-side
+// command watchdog and silent-robot detection. It does its own I/O on a hal::ByteStream but
+// keeps no thread: PioneerBase runs it from a service thread, tests run it directly.
+#include <cstdint>
+#include <string_view>
+
+#include "fastnav/hal/byte_stream.hpp"
+#include "fastnav/hal/robot_base.hpp"
+#include "fastnav/hal/time.hpp"
+#include "fastnav/pioneer/odometry.hpp"
+#include "fastnav/pioneer/packet.hpp"
+#include "fastnav/pioneer/p2dx.hpp"
+
+namespace fastnav::pioneer {
+
+struct SessionConfig {
+  RobotParams params = kPioneer2dx;
+  hal::Micros sync_step_timeout_us = 1000 * hal::kMicrosPerMilli;  ///< ARIA: 1 s per step
+  int handshake_attempts = 5;                                      ///< ARIA gives up after 5
+  /// PULSE after this long without other traffic; well inside the robot's 2 s watchdog.
+  hal::Micros pulse_interval_us = 500 * hal::kMicrosPerMilli;
+  /// The controller-side watchdog: with no set_velocity/stop for this long, the session
+  /// commands a stop itself (a crashed or stuck planner must not leave the robot driving).
+  hal::Micros command_timeout_us = 500 * hal::kMicrosPerMilli;
+  /// A robot that sends no SIP for this long is reported as a link fault.
+  hal::Micros sip_timeout_us = 1000 * hal::kMicrosPerMilli;
+  /// On a serial line, ARIA writes this radio-modem string before SYNC0; robots skip it.
+  bool send_modem_preamble = false;
+  bool sonar_on = true;
+  hal::Micros write_timeout_us = 200 * hal::kMicrosPerMilli;
+};
+
+struct SessionStats {
+  std::uint32_t sips = 0;
+  std::uint32_t bad_sips = 0;
+  std::uint32_t other_packets = 0;
+  std::uint32_t pulses_sent = 0;
+  std::uint32_t watchdog_stops = 0;  ///< stops the command watchdog sent
+  std::uint32_t handshake_restarts = 0;
+};
+
+/// What service() saw.
+enum class ServiceEvent : std::uint8_t {
+  idle,       ///< nothing new
+  new_state,  ///< at least one SIP arrived
+  fault,      ///< the link broke or the robot went silent; the session is closed
+};
+
+class PioneerSession {
+ public:
+  PioneerSession(hal::ByteStream& link, const hal::Clock& clock, const SessionConfig& config = {}) noexcept;
+
+  /// The handshake and OPEN, then waits for the first SIP: at most `timeout_us` in all (and
+  /// at most handshake_attempts × 3 sync steps). ok, timeout (silent robot), handshake_failed
+  /// (it answered wrongly every time), io_error (the transport failed).
+  hal::BaseStatus open(hal::Micros timeout_us) noexcept;
+  bool is_open() const noexcept { return open_; }
+
+  /// Reads what arrives within `wait_us` (until the first SIP when one comes), decodes it,
+  /// then runs the timers: keep-alive PULSE, the command watchdog, the silent-robot check.
+  /// O(bytes read); allocates nothing.
+  ServiceEvent service(hal::Micros wait_us) noexcept;
+
+  hal::BaseStatus enable_motors(bool on) noexcept;
+  /// VEL in mm/s and RVEL in deg/s, clamped to the robot's limits; restarts the command watchdog.
+  hal::BaseStatus set_velocity(float v_mps, float w_radps) noexcept;
+  hal::BaseStatus stop() noexcept;
+  hal::BaseStatus emergency_stop() noexcept;
+  /// STOP, motors off, CLOSE; the session is closed afterwards whatever the link says.
+  void close() noexcept;
+
+  const hal::RobotState& state() const noexcept { return state_; }
+  const hal::RobotIdentity& identity() const noexcept { return identity_; }
+  const SessionStats& stats() const noexcept { return stats_; }
+  const ReaderStats& reader_stats() const noexcept { return reader_.stats(); }
+  /// Why the last fault happened (a static string).
+  const char* fault_reason() const noexcept { return fault_reason_; }
+
+ private:
+  enum class Reply : std::uint8_t { none, packet, io_error };
+  hal::BaseStatus send(const Frame& frame) noexcept;
+  Reply wait_packet(hal::Micros until_us) noexcept;
+  Reply pump(hal::Micros wait_us) noexcept;
+  hal::BaseStatus handshake(hal::Micros deadline_us) noexcept;
+  void handle_packet(std::span<const std::uint8_t> payload) noexcept;
+  void fault(const char* reason) noexcept;
+
+  hal::ByteStream& link_;
+  const hal::Clock& clock_;
+  SessionConfig config_;
+  PacketReader reader_;
+  SipInterpreter interpreter_;
+  hal::RobotState state_{};
+  hal::RobotIdentity identity_{};
+  SessionStats stats_{};
+  bool open_ = false;
+  bool new_state_ = false;
+  bool motion_commanded_ = false;  ///< a non-zero velocity is in force on the robot
+  hal::Micros last_tx_us_ = 0;
+  hal::Micros last_command_us_ = 0;
+  hal::Micros last_sip_us_ = 0;
+  const char* fault_reason_ = "";
+};
+
+}  // namespace fastnav::pioneer

@@ -1,0 +1,270 @@
+#include "fastnav/pioneer/session.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "fastnav/pioneer/commands.hpp"
+#include "fastnav/pioneer/sip.hpp"
+
+namespace fastnav::pioneer {
+namespace {
+
+void copy_text(std::string_view from, std::array<char, 32>& to) noexcept {
+  to.fill('\0');
+  std::memcpy(to.data(), from.data(), std::min(from.size(), to.size() - 1));
+}
+
+std::int32_t clamp_round(double value, double limit) noexcept {
+  const double v = std::clamp(value, -limit, limit);
+  return static_cast<std::int32_t>(std::lround(v));
+}
+
+}  // namespace
+
+PioneerSession::PioneerSession(hal::ByteStream& link, const hal::Clock& clock, const SessionConfig& config) noexcept
+    : link_(link), clock_(clock), config_(config), interpreter_(config.params) {}
+
+hal::BaseStatus PioneerSession::send(const Frame& frame) noexcept {
+  const hal::IoResult r = link_.write(frame.view(), config_.write_timeout_us);
+  if (r.ok()) {
+    last_tx_us_ = clock_.now_us();
+    return hal::BaseStatus::ok;
+  }
+  if (r.status == hal::IoStatus::timeout) return hal::BaseStatus::timeout;
+  fault("the link closed while writing");
+  return hal::BaseStatus::io_error;
+}
+
+PioneerSession::Reply PioneerSession::pump(hal::Micros wait_us) noexcept {
+  std::array<std::uint8_t, 256> buffer{};
+  const hal::IoResult r = link_.read(buffer, std::max<hal::Micros>(wait_us, 0));
+  if (r.status == hal::IoStatus::timeout) return Reply::none;
+  if (!r.ok()) return Reply::io_error;
+  std::span<const std::uint8_t> rest{buffer.data(), r.bytes};
+  const hal::Micros now = clock_.now_us();
+  // The reader takes what fits; the events of the taken bytes are drained by the caller, so
+  // feed only as much as it takes now and keep the rest for the next pump (rare: 256 bytes
+  // always fit after a drain).
+  const std::size_t taken = reader_.feed(rest, now);
+  if (taken < rest.size()) {
+    // Drain and feed the remainder; packets found meanwhile are handled at once.
+    rest = rest.subspan(taken);
+    while (!rest.empty()) {
+      for (ReadEvent e = reader_.next(); e != ReadEvent::none; e = reader_.next())
+        if (e == ReadEvent::packet) handle_packet(reader_.packet());
+      rest = rest.subspan(reader_.feed(rest, now));
+    }
+  }
+  return Reply::packet;  // bytes arrived (events may be pending in the reader)
+}
+
+PioneerSession::Reply PioneerSession::wait_packet(hal::Micros until_us) noexcept {
+  for (;;) {
+    for (ReadEvent e = reader_.next(); e != ReadEvent::none; e = reader_.next())
+      if (e == ReadEvent::packet) return Reply::packet;
+    const hal::Micros now = clock_.now_us();
+    reader_.expire(now);
+    if (now >= until_us) return Reply::none;
+    const Reply r = pump(until_us - now);
+    if (r == Reply::io_error) return r;
+  }
+}
+
+hal::BaseStatus PioneerSession::handshake(hal::Micros deadline_us) noexcept {
+  bool answered_wrongly = false;
+  for (int attempt = 0; attempt < config_.handshake_attempts; ++attempt) {
+    if (attempt > 0) ++stats_.handshake_restarts;
+    if (clock_.now_us() >= deadline_us) break;
+    link_.discard_input();
+    reader_.reset();
+    if (config_.send_modem_preamble) {
+      static constexpr std::uint8_t kPreamble[] = {'W', 'M', 'S', '2', '\r'};
+      if (!link_.write(kPreamble, config_.write_timeout_us).ok()) return hal::BaseStatus::io_error;
+    }
+    bool restart = false;
+    bool sent_close = false;
+    std::uint8_t sent_step = 0xFF;
+    hal::Micros until = 0;
+    for (std::uint8_t step = 0; step < 3 && !restart;) {
+      if (step != sent_step) {
+        if (send(encode_command(step)) == hal::BaseStatus::io_error) return hal::BaseStatus::io_error;
+        sent_step = step;
+        until = std::min(deadline_us, clock_.now_us() + config_.sync_step_timeout_us);
+      }
+      const Reply r = wait_packet(until);
+      if (r == Reply::io_error) return hal::BaseStatus::io_error;
+      if (r == Reply::none) {
+        restart = true;
+        break;
+      }
+      const auto p = reader_.packet();
+      if (step < 2 && p.size() == 1 && p[0] == step) {
+        ++step;
+        continue;
+      }
+      Identity id{};
+      if (step == 2 && decode_sync2_reply(p, id)) {
+        copy_text(id.name, identity_.name);
+        copy_text(id.robot_class, identity_.robot_class);
+        copy_text(id.subclass, identity_.subclass);
+        return hal::BaseStatus::ok;
+      }
+      if (!p.empty() && is_standard_sip(p[0])) {
+        // The robot is still open from an earlier client: close it once, then start over;
+        // SIPs already on their way after that are skipped, not taken as wrong answers.
+        if (sent_close) continue;
+        if (send(encode_command(Command::close, 1)) == hal::BaseStatus::io_error) return hal::BaseStatus::io_error;
+        sent_close = true;
+        step = 0;
+        sent_step = 0xFF;  // SYNC0 again, with a fresh step time-out
+        continue;
+      }
+      answered_wrongly = true;
+      restart = true;
+    }
+  }
+  return answered_wrongly ? hal::BaseStatus::handshake_failed : hal::BaseStatus::timeout;
+}
+
+hal::BaseStatus PioneerSession::open(hal::Micros timeout_us) noexcept {
+  const hal::Micros deadline = clock_.now_us() + timeout_us;
+  open_ = false;
+  state_ = hal::RobotState{};
+  identity_ = hal::RobotIdentity{};
+  interpreter_.reset();
+  const hal::BaseStatus hs = handshake(deadline);
+  if (hs != hal::BaseStatus::ok) return hs;
+  // As ARIA: OPEN with argument 1 (the manuals list none; robots accept both), then sonar.
+  for (const Frame& f : {encode_command(Command::open, 1), encode_command(Command::sonar, config_.sonar_on ? 1 : 0)}) {
+    const hal::BaseStatus s = send(f);
+    if (s != hal::BaseStatus::ok) return s == hal::BaseStatus::timeout ? hal::BaseStatus::io_error : s;
+  }
+  open_ = true;  // so that handle_packet takes SIPs
+  motion_commanded_ = false;
+  last_command_us_ = clock_.now_us();
+  while (state_.sequence == 0) {
+    const hal::Micros now = clock_.now_us();
+    if (now >= deadline) {
+      open_ = false;
+      return hal::BaseStatus::timeout;
+    }
+    const Reply r = pump(deadline - now);
+    if (r == Reply::io_error) {
+      open_ = false;
+      return hal::BaseStatus::io_error;
+    }
+    for (ReadEvent e = reader_.next(); e != ReadEvent::none; e = reader_.next())
+      if (e == ReadEvent::packet) handle_packet(reader_.packet());
+  }
+  last_sip_us_ = clock_.now_us();
+  return hal::BaseStatus::ok;
+}
+
+void PioneerSession::handle_packet(std::span<const std::uint8_t> payload) noexcept {
+  if (!open_ || payload.empty()) return;
+  if (!is_standard_sip(payload[0])) {
+    ++stats_.other_packets;
+    return;
+  }
+  Sip sip{};
+  if (decode_sip(payload, sip) != SipError::ok) {
+    ++stats_.bad_sips;
+    return;
+  }
+  ++stats_.sips;
+  const hal::Micros now = clock_.now_us();
+  interpreter_.apply(sip, now, state_);
+  last_sip_us_ = now;
+  new_state_ = true;
+}
+
+void PioneerSession::fault(const char* reason) noexcept {
+  open_ = false;
+  motion_commanded_ = false;
+  fault_reason_ = reason;
+}
+
+ServiceEvent PioneerSession::service(hal::Micros wait_us) noexcept {
+  if (!open_) return ServiceEvent::fault;
+  new_state_ = false;
+  const hal::Micros deadline = clock_.now_us() + std::max<hal::Micros>(wait_us, 0);
+  for (;;) {
+    for (ReadEvent e = reader_.next(); e != ReadEvent::none; e = reader_.next())
+      if (e == ReadEvent::packet) handle_packet(reader_.packet());
+    const hal::Micros now = clock_.now_us();
+    reader_.expire(now);
+    if (new_state_) break;
+    const Reply r = pump(now >= deadline ? 0 : deadline - now);
+    if (r == Reply::io_error) {
+      fault("the link closed (device gone or peer hung up)");
+      return ServiceEvent::fault;
+    }
+    if (r == Reply::none && clock_.now_us() >= deadline) break;
+  }
+  const hal::Micros now = clock_.now_us();
+  if (now - last_sip_us_ > config_.sip_timeout_us) {
+    (void)send(encode_command(Command::stop));  // best effort: its receive side may still work
+    fault("the robot sent no SIP within the SIP time-out");
+    return ServiceEvent::fault;
+  }
+  if (motion_commanded_ && now - last_command_us_ > config_.command_timeout_us) {
+    // The controller went quiet while the robot moves: stop it here, not 2 s later in firmware.
+    if (send(encode_command(Command::stop)) == hal::BaseStatus::ok) {
+      motion_commanded_ = false;
+      ++stats_.watchdog_stops;
+    }
+  }
+  if (open_ && now - last_tx_us_ >= config_.pulse_interval_us) {
+    if (send(encode_command(Command::pulse)) == hal::BaseStatus::ok) ++stats_.pulses_sent;
+  }
+  if (!open_) return ServiceEvent::fault;
+  return new_state_ ? ServiceEvent::new_state : ServiceEvent::idle;
+}
+
+hal::BaseStatus PioneerSession::enable_motors(bool on) noexcept {
+  if (!open_) return hal::BaseStatus::not_connected;
+  return send(encode_command(Command::enable, on ? 1 : 0));
+}
+
+hal::BaseStatus PioneerSession::set_velocity(float v_mps, float w_radps) noexcept {
+  if (!open_) return hal::BaseStatus::not_connected;
+  if (!std::isfinite(v_mps) || !std::isfinite(w_radps)) return stop();
+  const std::int32_t v_mm = clamp_round(static_cast<double>(v_mps) * 1000.0, config_.params.max_speed_m_s * 1000.0);
+  const std::int32_t w_deg = clamp_round(static_cast<double>(w_radps) * 180.0 / 3.14159265358979323846, config_.params.max_turn_rate_deg_s);
+  hal::BaseStatus s = send(encode_command(Command::vel, v_mm));
+  if (s == hal::BaseStatus::ok) s = send(encode_command(Command::rvel, w_deg));
+  if (s != hal::BaseStatus::ok) return s;
+  last_command_us_ = clock_.now_us();
+  motion_commanded_ = v_mm != 0 || w_deg != 0;
+  return s;
+}
+
+hal::BaseStatus PioneerSession::stop() noexcept {
+  if (!open_) return hal::BaseStatus::not_connected;
+  const hal::BaseStatus s = send(encode_command(Command::stop));
+  last_command_us_ = clock_.now_us();
+  if (s == hal::BaseStatus::ok) motion_commanded_ = false;
+  return s;
+}
+
+hal::BaseStatus PioneerSession::emergency_stop() noexcept {
+  if (!open_) return hal::BaseStatus::not_connected;
+  hal::BaseStatus s = send(encode_command(Command::estop));
+  if (s == hal::BaseStatus::ok) s = send(encode_command(Command::enable, 0));
+  last_command_us_ = clock_.now_us();
+  if (s == hal::BaseStatus::ok) motion_commanded_ = false;
+  return s;
+}
+
+void PioneerSession::close() noexcept {
+  if (open_) {
+    (void)send(encode_command(Command::stop));
+    (void)send(encode_command(Command::enable, 0));
+    (void)send(encode_command(Command::close, 1));
+  }
+  open_ = false;
+  motion_commanded_ = false;
+}
+
+}  // namespace fastnav::pioneer

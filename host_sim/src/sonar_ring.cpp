@@ -1,0 +1,40 @@
+#include "fastnav/host_sim/sonar_ring.hpp"
+
+namespace fastnav::host_sim {
+
+SonarRing::SonarRing(const core::SonarParams& params, std::uint64_t seed) noexcept : params_(params), rng_(seed) {}
+
+void SonarRing::advance(hal::Micros dt_us, const World& world, const core::Pose2& robot) noexcept {
+  if (!enabled_ || dt_us <= 0) return;
+  since_fire_us_ += dt_us;
+  while (since_fire_us_ >= cycle_us_) {
+    since_fire_us_ -= cycle_us_;
+    const core::Pose2 sensor = core::compose(robot, core::kPioneer2dxFrontRing[next_].pose());
+    latest_[next_] = core::simulate_sonar(world.view(), world.frame(), sensor, params_, rng_);
+    fired_at_[next_] = ++shots_;
+    next_ = static_cast<std::uint8_t>((next_ + 1U) % kRingSonars);
+  }
+}
+
+std::size_t SonarRing::pending() const noexcept {
+  std::size_t n = 0;
+  for (const std::uint64_t at : fired_at_) n += at != 0 ? 1U : 0U;
+  return n;
+}
+
+std::size_t SonarRing::take(std::span<SonarShot> out) noexcept {
+  std::size_t written = 0;
+  // Selection by firing order: at most 8 pending, so a quadratic pick is cheapest.
+  while (written < out.size()) {
+    std::size_t pick = kRingSonars;
+    for (std::size_t i = 0; i < kRingSonars; ++i) {
+      if (fired_at_[i] != 0 && (pick == kRingSonars || fired_at_[i] < fired_at_[pick])) pick = i;
+    }
+    if (pick == kRingSonars) break;
+    out[written++] = SonarShot{static_cast<std::uint8_t>(pick), latest_[pick]};
+    fired_at_[pick] = 0;
+  }
+  return written;
+}
+
+}  // namespace fastnav::host_sim

@@ -1,0 +1,90 @@
+#include <catch2/catch.hpp>
+#include <array>
+
+#include "model_rig.hpp"
+
+using namespace fastnav;
+using namespace fastnav::host_sim;
+using namespace fastnav::host_sim::test;
+
+namespace {
+const World& cluttered() {
+  static const World w = [] {
+    World room = World::room(8.0F, 6.0F, 0.1F);
+    for (std::int32_t y = 20; y < 26; ++y) room.grid().set({45, y}, core::cost::lethal);  // a post
+    return room;
+  }();
+  return w;
+}
+
+ModelParams noiseless() {
+  ModelParams p = motors_on();
+  p.sonar.noise_sigma_m = 0.0F;
+  return p;
+}
+}  // namespace
+
+TEST_CASE("sonar: each reading is core::cast_sonar from its ring mount (noise off)", "[model][sonar]") {
+  const core::Pose2 pose{{3.3F, 2.4F}, 0.3F};
+  PioneerModel m(cluttered(), pose, noiseless());
+  run_for(m, 0.32F);  // eight firings: the whole ring
+  std::array<SonarShot, 8> shots{};
+  REQUIRE(m.take_sonar(shots) == 8);
+  for (std::size_t i = 0; i < 8; ++i) {
+    INFO("sonar " << i);
+    CHECK(shots[i].number == i);
+    const core::Pose2 sensor = core::compose(pose, core::kPioneer2dxFrontRing[i].pose());
+    const core::SonarReading truth = core::cast_sonar(cluttered().view(), cluttered().frame(), sensor, m.params().sonar);
+    CHECK(shots[i].reading.range_m == truth.range_m);
+    CHECK(shots[i].reading.echo == truth.echo);
+  }
+  CHECK(shots[4].reading.range_m < 1.5F);  // sonar 4 (10 deg right of ahead) hears the post
+}
+
+TEST_CASE("sonar: one firing every SONARCYCLE - in ring order - collected until taken", "[model][sonar]") {
+  PioneerModel m(cluttered(), core::Pose2{{2.0F, 3.0F}, 0.0F}, noiseless());
+  std::array<SonarShot, 8> shots{};
+  run_for(m, 0.03F);
+  CHECK(m.take_sonar(shots) == 0);
+  run_for(m, 0.07F);  // t = 100 ms: fired at 40 and 80
+  REQUIRE(m.take_sonar(shots) == 2);
+  CHECK(shots[0].number == 0);
+  CHECK(shots[1].number == 1);
+  run_for(m, 0.1F);  // t = 200 ms: 120, 160, 200
+  REQUIRE(m.take_sonar(shots) == 3);
+  CHECK(shots[0].number == 2);
+  CHECK(shots[2].number == 4);
+  m.set_sonar_cycle_us(20 * hal::kMicrosPerMilli);  // SONARCYCLE 20
+  run_for(m, 0.1F);
+  CHECK(m.take_sonar(shots) == 5);
+  // A sonar fired twice before the take appears once, with its newer reading.
+  run_for(m, 0.4F);
+  CHECK(m.take_sonar(shots) == 8);
+}
+
+TEST_CASE("sonar: SONAR 0 stops the firing and SONAR 1 resumes it", "[model][sonar]") {
+  PioneerModel m(cluttered(), core::Pose2{{2.0F, 3.0F}, 0.0F}, noiseless());
+  std::array<SonarShot, 8> shots{};
+  m.set_sonar_enabled(false);
+  run_for(m, 1.0F);
+  CHECK(m.take_sonar(shots) == 0);
+  m.set_sonar_enabled(true);
+  run_for(m, 0.1F);
+  CHECK(m.take_sonar(shots) >= 2);
+}
+
+TEST_CASE("sonar: the noise is seeded", "[model][sonar]") {
+  auto ranges = [](std::uint64_t seed) {
+    ModelParams p = motors_on();
+    p.seed = seed;
+    PioneerModel m(cluttered(), core::Pose2{{3.3F, 2.4F}, 0.3F}, p);
+    run_for(m, 0.32F);
+    std::array<SonarShot, 8> shots{};
+    m.take_sonar(shots);
+    std::array<float, 8> r{};
+    for (std::size_t i = 0; i < 8; ++i) r[i] = shots[i].reading.range_m;
+    return r;
+  };
+  CHECK(ranges(3) == ranges(3));
+  CHECK(ranges(3) != ranges(4));
+}

@@ -1,0 +1,87 @@
+// fastnav-robot-sim: a simulated Pioneer 2DX on TCP (as MobileSim/AMRISim, port 8101) or on a
+// pty, for the unchanged fastnav tool or ARIA. Exit codes: 0 after SIGINT/SIGTERM, 1 when the
+// link cannot be opened, 2 for bad options, a missing world file or an impossible start pose.
+#include <csignal>
+#include <cstdio>
+#include <optional>
+#include <string>
+
+#include "fastnav/host_sim/world.hpp"
+#include "fastnav/host_sim/world_file.hpp"
+#include "options.hpp"
+#include "serve.hpp"
+
+namespace {
+volatile std::sig_atomic_t g_stop = 0;
+extern "C" void on_signal(int) { g_stop = 1; }
+
+void install_signals() {
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+  std::signal(SIGPIPE, SIG_IGN);  // a vanished TCP client is a closed stream, not a death
+}
+
+int fail(int code, const std::string& message) {
+  std::fprintf(stderr, "%s\n", message.c_str());
+  return code;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace fastnav;
+  const robot_sim::ParsedOptions parsed = robot_sim::parse_options(argc, argv);
+  if (!parsed.options) {
+    std::fprintf(parsed.exit_code == 0 ? stdout : stderr, "%s\n", parsed.message.c_str());
+    return parsed.exit_code;
+  }
+  const robot_sim::Options& o = *parsed.options;
+
+  std::optional<host_sim::World> world;
+  if (o.world_file.empty()) {
+    world.emplace(host_sim::World::room(8.0F, 6.0F, o.resolution_m));
+  } else {
+    host_sim::WorldLoad load = host_sim::load_world_file(o.world_file, o.resolution_m);
+    if (!load) return fail(2, "fastnav-robot-sim: --world " + load.error);
+    world = std::move(load.world);
+  }
+
+  core::Pose2 start{world->centre_m(), 0.0F};
+  if (o.has_start) start = core::Pose2{{o.start_x_m, o.start_y_m}, core::deg_to_rad(o.start_heading_deg)};
+  host_sim::ModelParams params;
+  params.seed = o.seed;
+  const std::string where = std::to_string(start.position.x()) + ", " + std::to_string(start.position.y());
+  if (!world->contains(start.position)) {
+    return fail(2, "fastnav-robot-sim: --start (" + where + ") is outside the world (0..." +
+                       std::to_string(world->size_m().x()) + " x 0..." + std::to_string(world->size_m().y()) + " m)");
+  }
+  if (!world->disc_free(start.position, params.footprint_radius_m)) {
+    return fail(2, "fastnav-robot-sim: --start (" + where + ") puts the robot's 250 mm footprint in an obstacle");
+  }
+  host_sim::PioneerModel model(*world, start, params);
+
+  install_signals();
+  robot_sim::ServeSettings settings;
+  settings.emulator.name = o.name;
+  settings.realtime_factor = o.realtime_factor;
+  settings.quiet = o.quiet;
+  settings.stop = &g_stop;
+
+  if (o.link == robot_sim::Options::Link::tcp) {
+    auto listener = posix::TcpListener::open(o.tcp_host, o.tcp_port);
+    if (!listener) return fail(1, "fastnav-robot-sim: " + listener.error());
+    std::printf("fastnav-robot-sim: listening on tcp %s:%u\n", o.tcp_host.c_str(), unsigned{listener.value()->port()});
+    std::fflush(stdout);
+    robot_sim::serve_tcp(*listener.value(), model, settings);
+  } else {
+    auto pty = posix::PtyEndpoint::open(o.pty_link);
+    if (!pty) return fail(1, "fastnav-robot-sim: " + pty.error());
+    std::printf("fastnav-robot-sim: serving pty %s -> %s\n", o.pty_link.c_str(), pty.value()->slave_path().c_str());
+    std::fflush(stdout);
+    robot_sim::serve_pty(*pty.value(), model, settings);
+  }  // the endpoint's destructor removes the symlink
+  if (!o.quiet) std::fprintf(stderr, "fastnav-robot-sim: stopped\n");
+  return 0;
+}

@@ -1,0 +1,82 @@
+#include "options.hpp"
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <sstream>
+
+namespace fastnav::robot_sim {
+
+namespace {
+/// "HOST:PORT" with a port in 0..65535 (the last colon splits, so "[::1]" style is not needed).
+bool parse_host_port(const std::string& text, std::string& host, std::uint16_t& port) {
+  const auto colon = text.rfind(':');
+  if (colon == std::string::npos || colon == 0 || colon + 1 == text.size()) return false;
+  const std::string digits = text.substr(colon + 1);
+  if (digits.size() > 5 || digits.find_first_not_of("0123456789") != std::string::npos) return false;
+  const unsigned long value = std::stoul(digits);
+  if (value > 65535UL) return false;
+  host = text.substr(0, colon);
+  port = static_cast<std::uint16_t>(value);
+  return true;
+}
+
+/// "x,y,heading": three finite numbers.
+bool parse_start(const std::string& text, float& x, float& y, float& heading) {
+  std::istringstream in(text);
+  char c1 = 0, c2 = 0;
+  double a = 0, b = 0, h = 0;
+  if (!(in >> a >> c1 >> b >> c2 >> h) || c1 != ',' || c2 != ',') return false;
+  in >> std::ws;
+  if (!in.eof() || !std::isfinite(a) || !std::isfinite(b) || !std::isfinite(h)) return false;
+  x = static_cast<float>(a);
+  y = static_cast<float>(b);
+  heading = static_cast<float>(h);
+  return true;
+}
+}  // namespace
+
+ParsedOptions parse_options(int argc, char** argv) {
+  Options o;
+  std::string tcp, start;
+  double resolution = 0.1;
+  CLI::App app{"fastnav-robot-sim: a simulated Pioneer 2DX (ARCOS protocol) on TCP or a pty"};
+  auto* tcp_opt = app.add_option("--tcp", tcp, "serve TCP at HOST:PORT (default 127.0.0.1:8101; port 0 picks one)");
+  auto* pty_opt = app.add_option("--pty", o.pty_link, "create a pty with a symlink at LINK and serve it");
+  tcp_opt->excludes(pty_opt);
+  app.add_option("--world", o.world_file, "Moving AI .map file (default: an empty 8 m x 6 m room)");
+  app.add_option("--resolution", resolution, "metres per map cell (default 0.1)");
+  app.add_option("--start", start, "start pose x,y,heading (m, m, deg; default the world's middle, 0)");
+  app.add_option("--realtime-factor", o.realtime_factor, "simulated seconds per wall-clock second (default 1)");
+  app.add_option("--seed", o.seed, "seed of the sonar and odometry noise (default 1)");
+  app.add_option("--name", o.name, "robot name in the SYNC2 and CONFIG replies");
+  app.add_flag("--quiet", o.quiet, "log nothing but the listening line");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    return {std::nullopt, 0, app.help()};
+  } catch (const CLI::ParseError& e) {
+    return {std::nullopt, 2, std::string("fastnav-robot-sim: ") + e.what()};
+  }
+  const auto bad = [](const std::string& why) { return ParsedOptions{std::nullopt, 2, "fastnav-robot-sim: " + why}; };
+  if (*pty_opt) {
+    o.link = Options::Link::pty;
+    if (o.pty_link.empty()) return bad("--pty needs a path for the symlink");
+  } else if (*tcp_opt && !parse_host_port(tcp, o.tcp_host, o.tcp_port)) {
+    return bad("--tcp expects HOST:PORT with a port in 0..65535, got '" + tcp + "'");
+  }
+  if (!(resolution > 0.0) || !std::isfinite(resolution)) return bad("--resolution must be a positive number of metres");
+  o.resolution_m = static_cast<float>(resolution);
+  if (!start.empty()) {
+    if (!parse_start(start, o.start_x_m, o.start_y_m, o.start_heading_deg)) {
+      return bad("--start expects x,y,heading (metres, metres, degrees), got '" + start + "'");
+    }
+    o.has_start = true;
+  }
+  if (!(o.realtime_factor > 0.0) || !std::isfinite(o.realtime_factor)) return bad("--realtime-factor must be positive");
+  if (o.name.empty() || o.name.find('\0') != std::string::npos || o.name.size() > 31) {
+    return bad("--name must be 1 to 31 characters");
+  }
+  return {o, 0, {}};
+}
+
+}  // namespace fastnav::robot_sim

@@ -1,0 +1,36 @@
+#pragma once
+// fastnav-robot-sim's command line.
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace fastnav::robot_sim {
+
+struct Options {
+  enum class Link : std::uint8_t { tcp, pty };
+  Link link = Link::tcp;
+  std::string tcp_host = "127.0.0.1";
+  std::uint16_t tcp_port = 8101;  ///< 0: the OS picks one (printed)
+  std::string pty_link;
+  std::string world_file;          ///< empty: the built-in 8 m x 6 m room
+  float resolution_m = 0.1F;
+  bool has_start = false;          ///< else the world's middle, heading 0
+  float start_x_m = 0.0F, start_y_m = 0.0F, start_heading_deg = 0.0F;
+  double realtime_factor = 1.0;
+  std::uint64_t seed = 1;
+  std::string name = "fastnav-robot-sim";
+  bool quiet = false;
+};
+
+/// The options, or the exit code and message when the program should end now (--help: 0 with
+/// the help text on stdout; a bad option: 2 with the reason for stderr).
+struct ParsedOptions {
+  std::optional<Options> options;
+  int exit_code = 0;
+  std::string message;
+};
+
+/// Parses argv. Never throws; allocates (host code).
+ParsedOptions parse_options(int argc, char** argv);
+
+}  // namespace fastnav::robot_sim

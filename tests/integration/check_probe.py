@@ -1,0 +1,130 @@
+#!/usr/bin/env python3
+"""`fastnav probe` against `fastnav-robot-sim`, over TCP loopback and over a real pty.
+
+usage: check_probe.py FASTNAV ROBOT_SIM CASE   (CASE: tcp, pty, refused, bad-address, missing-device)
+"""
+import json
+import os
+import re
+import subprocess
+import sys
+import tempfile
+import time
+
+
+def fail(msg, *procs):
+    print("FAIL:", msg)
+    for p in procs:
+        print("exit", p.returncode, "\nstdout:\n", (p.stdout or "")[-3000:], "\nstderr:\n", (p.stderr or "")[-3000:])
+    sys.exit(1)
+
+
+class RobotSim:
+    """Starts fastnav-robot-sim and waits for its 'listening'/'serving' line."""
+
+    def __init__(self, exe, *args):
+        self.proc = subprocess.Popen([exe, *args], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        deadline = time.monotonic() + 10
+        self.line = ""
+        while time.monotonic() < deadline:
+            line = self.proc.stdout.readline()
+            if not line:
+                break
+            if "listening on" in line or "serving pty" in line:
+                self.line = line.strip()
+                return
+        self.stop()
+        fail(f"fastnav-robot-sim did not start: {self.line!r} {self.proc.stderr.read()[-2000:]}")
+
+    def stop(self):
+        if self.proc.poll() is None:
+            self.proc.terminate()
+            try:
+                self.proc.wait(timeout=10)
+            except subprocess.TimeoutExpired:
+                self.proc.kill()
+                fail("fastnav-robot-sim did not exit on SIGTERM")
+
+
+def probe(fastnav, robot, *extra):
+    return subprocess.run([fastnav, "probe", "--robot", robot, *extra], capture_output=True, text=True, timeout=120)
+
+
+def check_drive(p, where):
+    if p.returncode != 0:
+        fail(f"probe --drive over {where} exited {p.returncode}", p)
+    try:
+        j = json.loads(p.stdout)
+    except json.JSONDecodeError as e:
+        fail(f"probe --json printed no JSON object: {e}", p)
+    for key in ("connected", "name", "subclass", "sip_hz", "sonars", "drive_dx_mm", "drive_dtheta_deg"):
+        if key not in j:
+            fail(f"key {key} missing", p)
+    if not j["connected"] or j["subclass"] != "p2dx" or j["name"] != "fastnav-robot-sim":
+        fail("connected to a p2dx named fastnav-robot-sim expected", p)
+    if not 9.0 <= j["sip_hz"] <= 11.0:
+        fail(f"SIPs every 100 ms expected, got {j['sip_hz']} Hz", p)
+    if j["sonars"] != list(range(8)):
+        fail(f"the eight front sonars expected, got {j['sonars']}", p)
+    # 200 mm/s for 2 s with the acceleration ramps, then the stop: about 0.35-0.45 m; 20 deg/s
+    # for 2 s: about 40 deg. The exact values depend on the ramps; the bounds on the physics.
+    if not 300.0 <= j["drive_dx_mm"] <= 470.0:
+        fail(f"drive_dx_mm {j['drive_dx_mm']} is not the 200 mm/s x 2 s drive", p)
+    if not 32.0 <= j["drive_dtheta_deg"] <= 46.0:
+        fail(f"drive_dtheta_deg {j['drive_dtheta_deg']} is not the 20 deg/s x 2 s turn", p)
+    print(f"{where}: {j}")
+
+
+def main():
+    fastnav, robot_sim, case = sys.argv[1:4]
+    if case == "tcp":
+        sim = RobotSim(robot_sim, "--tcp", "127.0.0.1:0")
+        try:
+            m = re.search(r"tcp 127\.0\.0\.1:(\d+)", sim.line)
+            if not m:
+                fail(f"no port in {sim.line!r}")
+            check_drive(probe(fastnav, f"tcp:127.0.0.1:{m.group(1)}", "--seconds", "2", "--drive", "--json"), "tcp")
+            # A second client after the first one closed: the robot accepts it and handshakes.
+            p = probe(fastnav, f"tcp:127.0.0.1:{m.group(1)}", "--seconds", "1")
+            if p.returncode != 0 or "subclass 'p2dx'" not in p.stdout:
+                fail("a second probe must connect as well", p)
+        finally:
+            sim.stop()
+    elif case == "pty":
+        with tempfile.TemporaryDirectory() as d:
+            link = os.path.join(d, "robot-link")
+            sim = RobotSim(robot_sim, "--pty", link)
+            try:
+                check_drive(probe(fastnav, f"serial:{link}@9600", "--seconds", "2", "--drive", "--json"), "pty")
+                p = probe(fastnav, f"serial:{link}@115200", "--seconds", "1")
+                if p.returncode != 0 or "subclass 'p2dx'" not in p.stdout:
+                    fail("a second probe over the pty must connect as well", p)
+            finally:
+                sim.stop()
+            if os.path.lexists(link):
+                fail("fastnav-robot-sim must remove its pty symlink on exit")
+    elif case == "refused":
+        import socket
+        s = socket.socket()
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+        s.close()
+        p = probe(fastnav, f"tcp:127.0.0.1:{port}", "--json")
+        if p.returncode != 1 or "refused" not in (p.stdout + p.stderr).lower():
+            fail("a refused connection must exit 1 and say so", p)
+    elif case == "bad-address":
+        for bad in ("tcp:localhost", "serial:", "udp:1.2.3.4:5", "tcp:h:99999", "serial:/dev/null@1234"):
+            p = probe(fastnav, bad)
+            if p.returncode != 2 or "robot address" not in p.stderr:
+                fail(f"a malformed address {bad!r} must exit 2 with a message", p)
+    elif case == "missing-device":
+        p = probe(fastnav, "serial:/dev/fastnav-no-such-port")
+        if p.returncode != 1 or "No such file or directory" not in (p.stdout + p.stderr):
+            fail("a missing serial device must exit 1 and name the reason", p)
+    else:
+        fail(f"unknown case {case}")
+    print("ok")
+
+
+if __name__ == "__main__":
+    main()
