@@ -30,3 +30,16 @@ if(FASTNAV_BUILD_TESTS)
   target_compile_definitions(host_sim_tests PRIVATE FASTNAV_SHARED_DIR="${FASTNAV_SHARED_DIR}")
   catch_discover_tests(host_sim_tests TEST_PREFIX "host_sim: ")
 endif()
+
+if(FASTNAV_BUILD_TESTS)
+  # The per-step work allocates nothing: its own executable, since it replaces operator new and
+  # wraps the C allocator (the counter is the core tests' one).
+  add_executable(host_sim_alloc_tests
+    tests/test_no_alloc.cpp
+    ${PROJECT_SOURCE_DIR}/tests/core/alloc_counter.cpp)
+  target_include_directories(host_sim_alloc_tests PRIVATE tests ${PROJECT_SOURCE_DIR}/tests/core)
+  target_link_libraries(host_sim_alloc_tests PRIVATE fastnav_test_main fastnav::host_sim fastnav_warnings)
+  target_link_options(host_sim_alloc_tests PRIVATE
+    "LINKER:--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free,--wrap=aligned_alloc,--wrap=posix_memalign")
+  catch_discover_tests(host_sim_alloc_tests TEST_PREFIX "host_sim: ")
+endif()

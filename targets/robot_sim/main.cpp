@@ -24,6 +24,12 @@ void install_signals() {
   std::signal(SIGPIPE, SIG_IGN);  // a vanished TCP client is a closed stream, not a death
 }
 
+std::string metres(float x, float y) {
+  char text[64];
+  std::snprintf(text, sizeof text, "(%.3f, %.3f)", static_cast<double>(x), static_cast<double>(y));
+  return text;
+}
+
 int fail(int code, const std::string& message) {
   std::fprintf(stderr, "%s\n", message.c_str());
   return code;
@@ -52,13 +58,13 @@ int main(int argc, char** argv) {
   if (o.has_start) start = core::Pose2{{o.start_x_m, o.start_y_m}, core::deg_to_rad(o.start_heading_deg)};
   host_sim::ModelParams params;
   params.seed = o.seed;
-  const std::string where = std::to_string(start.position.x()) + ", " + std::to_string(start.position.y());
+  const std::string where = metres(start.position.x(), start.position.y());
   if (!world->contains(start.position)) {
-    return fail(2, "fastnav-robot-sim: --start (" + where + ") is outside the world (0..." +
-                       std::to_string(world->size_m().x()) + " x 0..." + std::to_string(world->size_m().y()) + " m)");
+    return fail(2, "fastnav-robot-sim: --start " + where + " is outside the world, which spans (0, 0) to " +
+                       metres(world->size_m().x(), world->size_m().y()) + " m");
   }
   if (!world->disc_free(start.position, params.footprint_radius_m)) {
-    return fail(2, "fastnav-robot-sim: --start (" + where + ") puts the robot's 250 mm footprint in an obstacle");
+    return fail(2, "fastnav-robot-sim: --start " + where + " puts the robot's 250 mm footprint in an obstacle");
   }
   host_sim::PioneerModel model(*world, start, params);
 

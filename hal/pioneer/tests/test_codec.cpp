@@ -65,7 +65,7 @@ TEST_CASE("integer arguments: sign byte, little-endian magnitude, saturation", "
   CHECK(arg(std::numeric_limits<std::int32_t>::min()) == Bytes{11, 0x1B, 0xFF, 0x7F});
 }
 
-TEST_CASE("string arguments: 0x2B, length, characters, NUL; cut at 200", "[pioneer][codec]") {
+TEST_CASE("string arguments: 0x2B, length, characters, NUL, cut at 200", "[pioneer][codec]") {
   CHECK(to_vector(encode_command(Command::say, "hi").payload()) == Bytes{15, 0x2B, 2, 'h', 'i', 0});
   CHECK(to_vector(encode_command(Command::say, "").payload()) == Bytes{15, 0x2B, 0, 0});
   const std::string s200(kMaxArgString, 'x');
