@@ -23,11 +23,9 @@ if(FASTNAV_BUILD_TESTS)
     tests/test_simulated_base.cpp
     tests/test_emulator_handshake.cpp
     tests/test_emulator_commands.cpp
-    tests/test_emulator_link.cpp
-    tests/hexlog.cpp)
-  target_link_libraries(host_sim_tests PRIVATE fastnav_test_main fastnav::host_sim fastnav::maps fastnav_warnings)
+    tests/test_emulator_link.cpp)
+  target_link_libraries(host_sim_tests PRIVATE fastnav_test_main fastnav_test_hexlog fastnav::host_sim fastnav::maps fastnav_warnings)
   target_include_directories(host_sim_tests PRIVATE tests)
-  target_compile_definitions(host_sim_tests PRIVATE FASTNAV_SHARED_DIR="${FASTNAV_SHARED_DIR}")
   catch_discover_tests(host_sim_tests TEST_PREFIX "host_sim: ")
 endif()
 

@@ -101,7 +101,7 @@ ConfigReply amrisim_config() {
 TEST_CASE("the recorded session parses into both directions", "[pioneer][recorded]") {
   const Session& s = session();
   REQUIRE(s.error == "");
-  CHECK(s.records == 49);
+  CHECK(s.records.size() == 49);
   CHECK(s.client_to_robot.size() == 162);
   CHECK(s.robot_to_client.size() == 3100);
 }
