@@ -209,3 +209,24 @@ TEST_CASE("session: odometry stays continuous across the 15-bit counter wrap") {
   CHECK(rig.model.odometry().position.x() > 30.0F);
   CHECK(rig.session->state().odometry.position.x() == Approx(rig.model.odometry().position.x()).margin(0.25));
 }
+
+TEST_CASE("session: a reconnect carries the odometry on, with no jump of the counter range") {
+  Rig rig(40.0F, 3.0F, {1.0F, 1.5F});
+  REQUIRE(rig.session->open(5 * kMicrosPerSecond) == BaseStatus::ok);
+  REQUIRE(rig.session->enable_motors(true) == BaseStatus::ok);
+  rig.run(14.0, [&] { (void)rig.session->set_velocity(2.0F, 0.0F); });
+  rig.run(8.0, [&] { (void)rig.session->stop(); });
+  const float before = rig.session->state().odometry.position.x();
+  REQUIRE(before > 15.0F);  // past half the counter range (13.8 m)
+
+  // The link drops and comes back: a new session on the same robot.
+  auto fresh = std::make_unique<pioneer::PioneerSession>(rig.wire.client(), rig.clock, pioneer::SessionConfig{});
+  fresh->continue_from(*rig.session);
+  REQUIRE(fresh->open(10 * kMicrosPerSecond) == BaseStatus::ok);
+  CHECK(fresh->state().odometry.position.x() == Approx(before).margin(0.01));
+
+  // Without it, the counters are read afresh and the pose jumps by the counter range.
+  auto naive = std::make_unique<pioneer::PioneerSession>(rig.wire.client(), rig.clock, pioneer::SessionConfig{});
+  REQUIRE(naive->open(10 * kMicrosPerSecond) == BaseStatus::ok);
+  CHECK(naive->state().odometry.position.x() == Approx(static_cast<double>(before) - 0x8000 * 0.84e-3).margin(0.01));
+}

@@ -42,6 +42,8 @@ hal::BaseStatus PioneerBase::connect(hal::Micros timeout_us) {
 }
 
 void PioneerBase::run() {
+  // The last session that was open, kept across failed reconnect attempts for its odometry.
+  std::unique_ptr<PioneerSession> previous;
   for (;;) {
     {
       std::unique_lock lock(mutex_);
@@ -75,7 +77,7 @@ void PioneerBase::run() {
     // Reconnect outside the lock: the controller's calls answer link_fault meanwhile.
     {
       std::lock_guard lock(mutex_);
-      session_.reset();
+      if (session_) previous = std::move(session_);  // its link is closed next: odometry only
       link_.reset();
     }
     std::this_thread::sleep_for(std::chrono::microseconds(config_.reconnect_interval_us));
@@ -90,6 +92,7 @@ void PioneerBase::run() {
       continue;
     }
     auto session = std::make_unique<PioneerSession>(*opened.stream, clock_, config_.session);
+    if (previous) session->continue_from(*previous);
     const hal::BaseStatus s = session->open(config_.reconnect_timeout_us);
     std::lock_guard lock(mutex_);
     if (s != hal::BaseStatus::ok) {

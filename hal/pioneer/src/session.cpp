@@ -127,12 +127,17 @@ hal::BaseStatus PioneerSession::handshake(hal::Micros deadline_us) noexcept {
   return answered_wrongly ? hal::BaseStatus::handshake_failed : hal::BaseStatus::timeout;
 }
 
+void PioneerSession::continue_from(const PioneerSession& earlier) noexcept {
+  interpreter_ = earlier.interpreter_;
+  continue_odometry_ = true;
+}
+
 hal::BaseStatus PioneerSession::open(hal::Micros timeout_us) noexcept {
   const hal::Micros deadline = clock_.now_us() + timeout_us;
   open_ = false;
   state_ = hal::RobotState{};
   identity_ = hal::RobotIdentity{};
-  interpreter_.reset();
+  if (!continue_odometry_) interpreter_.reset();
   const hal::BaseStatus hs = handshake(deadline);
   if (hs != hal::BaseStatus::ok) return hs;
   // As ARIA: OPEN with argument 1 (the manuals list none; robots accept both), then sonar.

@@ -56,6 +56,10 @@ class PioneerSession {
   /// at most handshake_attempts × 3 sync steps). ok, timeout (silent robot), handshake_failed
   /// (it answered wrongly every time), io_error (the transport failed).
   hal::BaseStatus open(hal::Micros timeout_us) noexcept;
+  /// Carries the odometry of an earlier session with the same robot into this one (after a
+  /// reconnect): the robot's counters went on while the link was down, so the pose stays
+  /// continuous instead of restarting within half the counter range. Call before open(). O(1).
+  void continue_from(const PioneerSession& earlier) noexcept;
   bool is_open() const noexcept { return open_; }
 
   /// Reads what arrives within `wait_us` (until the first SIP when one comes), decodes it,
@@ -96,6 +100,7 @@ class PioneerSession {
   hal::RobotIdentity identity_{};
   SessionStats stats_{};
   bool open_ = false;
+  bool continue_odometry_ = false;
   bool new_state_ = false;
   bool motion_commanded_ = false;  ///< a non-zero velocity is in force on the robot
   hal::Micros last_tx_us_ = 0;
