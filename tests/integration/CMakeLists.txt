@@ -18,3 +18,7 @@ add_test(NAME "probe: --drive against fastnav-robot-sim over a pty" COMMAND ${ch
 add_test(NAME "probe: a refused connection exits 1 with the reason" COMMAND ${check_probe} refused)
 add_test(NAME "probe: malformed robot addresses exit 2" COMMAND ${check_probe} bad-address)
 add_test(NAME "probe: a missing serial device exits 1 with the reason" COMMAND ${check_probe} missing-device)
+add_test(NAME "robot-sim: bad options, a missing world, a start in an obstacle exit 2" COMMAND ${check_probe} robot-sim-options)
+if(EXISTS ${FASTNAV_SHARED_DIR}/movingai/arena.map)
+  add_test(NAME "robot-sim: a Moving AI world at twice real time" COMMAND ${check_probe} world-realtime ${FASTNAV_SHARED_DIR}/movingai/arena.map)
+endif()

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """`fastnav probe` against `fastnav-robot-sim`, over TCP loopback and over a real pty.
 
-usage: check_probe.py FASTNAV ROBOT_SIM CASE   (CASE: tcp, pty, refused, bad-address, missing-device)
+usage: check_probe.py FASTNAV ROBOT_SIM CASE [MAP]
+  CASE: tcp, pty, refused, bad-address, missing-device, robot-sim-options, world-realtime MAP
 """
 import json
 import os
@@ -121,6 +122,34 @@ def main():
         p = probe(fastnav, "serial:/dev/fastnav-no-such-port")
         if p.returncode != 1 or "No such file or directory" not in (p.stdout + p.stderr):
             fail("a missing serial device must exit 1 and name the reason", p)
+    elif case == "robot-sim-options":
+        bad = [
+            (["--world", "/nonexistent/x.map"], "No such file"),
+            (["--tcp", "nohost"], "HOST:PORT"),
+            (["--tcp", "127.0.0.1:99999"], "HOST:PORT"),
+            (["--start", "0,0,0"], "obstacle"),
+            (["--start", "100,1,0"], "outside the world"),
+            (["--start", "a,b"], "x,y,heading"),
+            (["--realtime-factor", "0"], "positive"),
+            (["--resolution", "0"], "positive"),
+            (["--pty", "/tmp/x", "--tcp", "127.0.0.1:0"], "excludes"),
+        ]
+        for args, words in bad:
+            p = subprocess.run([robot_sim, *args], capture_output=True, text=True, timeout=20)
+            if p.returncode != 2 or words not in p.stderr:
+                fail(f"fastnav-robot-sim {args} must exit 2 saying {words!r}", p)
+    elif case == "world-realtime":
+        # A Moving AI map as the world, run twice as fast as the wall clock: SIPs at 20 Hz.
+        sim = RobotSim(robot_sim, "--tcp", "127.0.0.1:0", "--world", sys.argv[4], "--realtime-factor", "2")
+        try:
+            port = re.search(r"tcp 127\.0\.0\.1:(\d+)", sim.line).group(1)
+            p = probe(fastnav, f"tcp:127.0.0.1:{port}", "--seconds", "2", "--json")
+            j = json.loads(p.stdout) if p.returncode == 0 else fail("probe failed", p)
+            if not 18.0 <= j["sip_hz"] <= 22.0:
+                fail(f"--realtime-factor 2 must give 20 SIPs per wall second, got {j['sip_hz']}", p)
+            print(j)
+        finally:
+            sim.stop()
     else:
         fail(f"unknown case {case}")
     print("ok")
