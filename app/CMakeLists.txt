@@ -1,7 +1,13 @@
 # The controller side: libraries beside the core that may use the heap and the OS.
 #   maps/   map and scenario loaders (Moving AI now; ROS, images and ARIA maps later)
 #   peers/  the planners fastnav is measured against (textbook A*, Boost.Graph A*)
+#   navigator/  the navigation controller (sense, plan, follow, replan, recover)
+#   scenarios/  built-in and generated scenarios: known map, ground truth, start and goal
+#   render/     a run drawn as a PNG
 #   cli/    the `fastnav` command-line tool's commands
 add_subdirectory(maps)
 add_subdirectory(peers)
+add_subdirectory(navigator)
+add_subdirectory(scenarios)
+add_subdirectory(render)
 add_subdirectory(cli)

@@ -68,4 +68,32 @@ std::uint32_t OccupancyGridBase::integrate(const GridFrame& frame, const Pose2& 
   return updated;
 }
 
+bool OccupancyGridBase::mark_occupied(CellXY c, CellSpan& changed) noexcept {
+  if (!contains(c)) return false;
+  LogOdds& cell = cells_[index(c)];
+  const CellState before = classify(cell);
+  cell = model_.clamp_max;
+  if (before != classify(cell)) changed.push(c);
+  return true;
+}
+
+std::uint32_t OccupancyGridBase::forget_disc(const GridFrame& frame, const Vec2& centre, float radius_m,
+                                             CellSpan& changed) noexcept {
+  if (!(radius_m >= 0.0F) || !std::isfinite(centre.x()) || !std::isfinite(centre.y())) return 0;
+  const Vec2 span{radius_m, radius_m};
+  const CellXY lo = frame.cell_of(centre - span), hi = frame.cell_of(centre + span);
+  std::uint32_t forgotten = 0;
+  for (std::int32_t y = std::max(lo.y, 0); y <= std::min(hi.y, height_ - 1); ++y) {
+    for (std::int32_t x = std::max(lo.x, 0); x <= std::min(hi.x, width_ - 1); ++x) {
+      if ((frame.center_of({x, y}) - centre).norm() > radius_m) continue;
+      LogOdds& cell = cells_[index({x, y})];
+      if (cell == 0) continue;
+      if (classify(cell) != CellState::unknown) changed.push({x, y});
+      cell = 0;
+      ++forgotten;
+    }
+  }
+  return forgotten;
+}
+
 }  // namespace fastnav::core

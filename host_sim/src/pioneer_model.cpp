@@ -150,6 +150,9 @@ void PioneerModel::step(hal::Micros dt_us) noexcept {
   }
   move(dt_s);
   integrate_odometry(dt_s);
+  // A stalled Pioneer's wheels stand still (the motors stall against the load): its
+  // encoders count only the travel that happened, and the wheel speeds read zero.
+  if (stalled_) v_ = 0.0F;
   sonar_.advance(dt_us, *world_, truth_);
 }
 
@@ -177,6 +180,7 @@ void PioneerModel::move(float dt_s) noexcept {
         if (world_->disc_free(truth_.position + mid * travel, radius)) free = mid; else blocked = mid;
       }
       truth_.position += free * travel;
+      travel_fraction_ = free;
       stalled_ = true;
       ++stalled_steps_;
       const bool forward = v_ > 0.0F;
@@ -207,7 +211,7 @@ void PioneerModel::press_bumpers(const core::Vec2& contact, bool forward) noexce
 }
 
 void PioneerModel::integrate_odometry(float dt_s) noexcept {
-  float distance = v_ * dt_s;
+  float distance = v_ * dt_s * (stalled_ ? travel_fraction_ : 1.0F);
   float turn = w_ * dt_s;
   if (params_.odometry_noise_sigma > 0.0F) {
     const float left = left_wheel_mps() * dt_s * (1.0F + params_.odometry_noise_sigma * odometry_rng_.normal());

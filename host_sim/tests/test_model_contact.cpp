@@ -37,9 +37,11 @@ TEST_CASE("contact: driving into a wall stalls in contact - front bumper pressed
   CHECK(m.true_pose().position.x() >= kContactX);
   CHECK(m.true_pose().position.x() < kContactX + 0.002F);  // in contact, not stopped short
   CHECK(m.stalled_steps() > 0);
-  // The wheels kept turning against the wall: odometry ran on, the truth did not.
+  // The motors stall against the wall: the wheels stand still, so the encoders (odometry)
+  // count only the travel that happened and the wheel speeds read zero.
   const core::Pose2 predicted = core::compose(m.odometry_origin(), m.odometry());
-  CHECK(predicted.position.x() < m.true_pose().position.x() - 0.1F);
+  CHECK(predicted.position.x() == Approx(m.true_pose().position.x()).margin(0.002));
+  CHECK(m.velocity_mps() == 0.0F);
 }
 
 TEST_CASE("contact: a stalled robot can turn and back away - then the stall clears", "[model][contact]") {

@@ -82,6 +82,14 @@ class OccupancyGridBase {
   std::uint32_t integrate(const GridFrame& frame, const Pose2& sensor, const SonarReading& reading,
                           const SonarParams& sonar, CellSpan& changed) noexcept;
 
+  /// Marks a cell certainly occupied (a bumper contact): log-odds at the model's maximum.
+  /// Appends it to `changed` if its state changed. O(1); false outside the map.
+  bool mark_occupied(CellXY c, CellSpan& changed) noexcept;
+  /// Forgets what was sensed within `radius_m` of `centre` (cells back to unknown), as a
+  /// recovery that re-senses the robot's surroundings. Appends the cells whose state changed.
+  /// O((2 r / resolution)^2). Allocates nothing.
+  std::uint32_t forget_disc(const GridFrame& frame, const Vec2& centre, float radius_m, CellSpan& changed) noexcept;
+
   std::int32_t width() const noexcept { return width_; }
   std::int32_t height() const noexcept { return height_; }
   bool contains(CellXY c) const noexcept { return c.x >= 0 && c.y >= 0 && c.x < width_ && c.y < height_; }

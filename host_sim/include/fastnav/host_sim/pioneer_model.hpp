@@ -146,6 +146,7 @@ class PioneerModel {
   void press_bumpers(const core::Vec2& contact, bool forward) noexcept;
   void clear_motion() noexcept;
 
+  float travel_fraction_ = 1.0F;  ///< of the last step's translation, when it stalled
   const World* world_;
   ModelParams params_;
   SonarRing sonar_;

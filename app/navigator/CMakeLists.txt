@@ -1,0 +1,16 @@
+# The navigation controller: sense, plan, follow, replan, recover, on hal::RobotBase only.
+add_library(fastnav_navigator STATIC
+  src/profile.cpp
+  src/control.cpp
+  src/navigator.cpp)
+add_library(fastnav::navigator ALIAS fastnav_navigator)
+target_include_directories(fastnav_navigator PUBLIC include PRIVATE src)
+target_link_libraries(fastnav_navigator PUBLIC fastnav::core fastnav::hal PRIVATE fastnav_warnings)
+
+if(FASTNAV_BUILD_TESTS)
+  add_executable(navigator_tests
+    tests/test_profile.cpp
+    tests/test_navigator.cpp)
+  target_link_libraries(navigator_tests PRIVATE fastnav_test_main fastnav::navigator fastnav::host_sim fastnav_warnings)
+  catch_discover_tests(navigator_tests TEST_PREFIX "navigator: " PROPERTIES TIMEOUT 300)
+endif()

@@ -1,0 +1,68 @@
+#pragma once
+// A navigation profile: every parameter of the controller, with the paper's two modes as named
+// profiles. M1: sonar decision distance 50 mm, no action limiters; M2: 225 mm, limiters on.
+// "fastnav" (the default) uses every echo the sonars give and the limiters.
+#include <map>
+#include <optional>
+#include <string>
+
+#include "fastnav/core/costmap.hpp"
+#include "fastnav/core/geometry.hpp"
+#include "fastnav/core/occupancy.hpp"
+
+namespace fastnav::nav {
+
+struct Profile {
+  std::string name = "fastnav";
+  // --- sensing ---
+  /// An echo counts as an obstacle only within the robot's radius plus this (the paper's
+  /// "sensors distance parameter"); farther echoes still clear the space before them.
+  float decision_distance_m = 5.0F;
+  float sonar_max_range_m = 5.0F;  ///< readings at or beyond are "no echo"
+  // --- planning ---
+  core::CostmapParams costmap{};
+  /// A cost change within this of the path ahead triggers a replan.
+  float corridor_m = 0.35F;
+  /// Replan this often anyway (seconds), keeping the new path only if it is clearly cheaper.
+  float replan_period_s = 2.0F;
+  /// Hysteresis: a periodic replan's path replaces the current one only below this fraction
+  /// of the current path's remaining cost (against flipping between two near-equal routes).
+  float replan_keep_fraction = 0.85F;
+  bool incremental_planner = false;  ///< D* Lite instead of fast A* from scratch
+  // --- following ---
+  float max_speed_mps = 0.4F;
+  float max_turn_rate_deg_s = 90.0F;
+  float accel_mps2 = 0.3F;
+  float rot_accel_deg_s2 = 100.0F;
+  float lookahead_m = 0.45F;
+  float goal_tolerance_m = 0.15F;
+  // --- action limiters (ARIA's ArActionLimiterForwards and ArActionAvoidFront) ---
+  bool action_limiters = true;
+  float stop_distance_m = 0.25F;
+  float slow_distance_m = 1.0F;
+  float slow_speed_mps = 0.2F;
+  float avoid_distance_m = 0.45F;
+  float avoid_speed_mps = 0.2F;
+  float avoid_turn_deg = 15.0F;
+  // --- recovery ---
+  float backup_distance_m = 0.3F;
+  float backup_speed_mps = 0.1F;
+  float recovery_rotate_deg = 360.0F;  ///< a full turn in place to look around
+  float clear_radius_m = 1.0F;         ///< occupancy cleared around the robot before re-sensing
+  int max_recoveries = 6;              ///< without progress in between: then "unreachable"
+  float progress_timeout_s = 15.0F;    ///< no progress toward the goal for this long: recover
+  float progress_m = 0.2F;             ///< what counts as progress
+  // --- run ---
+  float max_time_s = 600.0F;  ///< a run that lasts longer ends as a fault ("time-out")
+  float link_fault_timeout_s = 2.0F;
+};
+
+/// "fastnav", "m1" or "m2"; nothing for another name.
+std::optional<Profile> named_profile(const std::string& name);
+/// The names of the settable parameters, for help texts.
+std::string profile_parameter_names();
+/// Sets one parameter by name ("max_speed_mps", "action_limiters", ...); the error text is
+/// empty on success and names the key or the bad value otherwise.
+std::string set_parameter(Profile& profile, const std::string& key, const std::string& value);
+
+}  // namespace fastnav::nav

@@ -1,0 +1,73 @@
+#include "control.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "fastnav/core/action_limiter.hpp"
+#include "fastnav/core/follower.hpp"
+
+namespace fastnav::nav::detail {
+namespace {
+
+// Sonar ranges older than this are not "current readings" for the limiters.
+constexpr hal::Micros kCurrentReading = 500 * hal::kMicrosPerMilli;
+
+core::FollowerParams follower_params(const Profile& p) {
+  core::FollowerParams f;
+  f.lookahead_m = p.lookahead_m;
+  f.goal_tolerance_m = p.goal_tolerance_m;
+  f.max_speed_mps = p.max_speed_mps;
+  f.max_turn_rate_radps = core::deg_to_rad(p.max_turn_rate_deg_s);
+  f.max_accel_mps2 = p.accel_mps2;
+  f.max_rot_accel_radps2 = core::deg_to_rad(p.rot_accel_deg_s2);
+  return f;
+}
+
+core::LimiterParams limiter_params(const Profile& p) {
+  core::LimiterParams l;
+  l.stop_distance_m = p.stop_distance_m;
+  l.slow_distance_m = p.slow_distance_m;
+  l.slow_speed_mps = p.slow_speed_mps;
+  l.avoid_distance_m = p.avoid_distance_m;
+  l.avoid_speed_mps = p.avoid_speed_mps;
+  l.avoid_turn_rad = core::deg_to_rad(p.avoid_turn_deg);
+  return l;
+}
+
+}  // namespace
+
+Control::Control(const Profile& profile) : profile_(profile) {}
+
+void Control::reset_path() { progress_ = 0; }
+
+Command Control::follow(const core::Pose2& pose, std::span<const core::Vec2> path, const hal::RobotState& state,
+                        float dt_s) {
+  const core::Velocity current{0.5F * (state.left_wheel_mps + state.right_wheel_mps),
+                               (state.right_wheel_mps - state.left_wheel_mps) / (2.0F / 5.6F)};
+  const core::FollowResult r = core::follow_path(pose, path, progress_, current, dt_s, follower_params(profile_));
+  progress_ = r.progress;
+  return Command{r.command.v_mps, r.command.w_radps, r.arrived()};
+}
+
+Command Control::limit(const Command& wanted, const hal::RobotState& state, hal::Micros now_us) const {
+  if (!profile_.action_limiters) return wanted;
+  std::array<core::SonarReading, 8> readings{};
+  for (std::size_t i = 0; i < readings.size() && i < state.sonar_count; ++i) {
+    const hal::SonarSample& s = state.sonars[i];
+    const bool current = s.stamp_us >= 0 && now_us - s.stamp_us <= kCurrentReading;
+    readings[i] = core::SonarReading{s.range_m, current && s.range_m < profile_.sonar_max_range_m - 0.05F};
+  }
+  const core::EchoPoints echoes = core::front_ring_echoes(readings);
+  const core::LimiterParams params = limiter_params(profile_);
+  Command out = wanted;
+  out.v_mps = core::forward_speed_limit(echoes.span(), wanted.v_mps, params);
+  const core::AvoidFront avoid = core::avoid_front(echoes.span(), params);
+  if (avoid.active) {
+    out.v_mps = std::min(out.v_mps, avoid.max_speed_mps);
+    // Turn away only as much as it takes: the planner's path, not the reflex, steers.
+    out.w_radps += avoid.turn_rad;
+  }
+  return out;
+}
+
+}  // namespace fastnav::nav::detail

@@ -1,0 +1,35 @@
+#pragma once
+// The navigator's link to the core's follower and action limiters: one place that turns a
+// profile into their parameters and their answers into a velocity command.
+#include <span>
+
+#include "fastnav/core/geometry.hpp"
+#include "fastnav/hal/robot_base.hpp"
+#include "fastnav/navigator/profile.hpp"
+
+namespace fastnav::nav::detail {
+
+struct Command {
+  float v_mps = 0.0F;
+  float w_radps = 0.0F;
+  bool arrived = false;
+};
+
+class Control {
+ public:
+  explicit Control(const Profile& profile);
+  /// Forgets the progress along the old path (a new path was adopted).
+  void reset_path();
+  /// Pure pursuit along `path` (map frame, metres) from `pose`, limited by the profile's
+  /// speed and acceleration limits relative to the current wheel speeds over `dt_s`.
+  Command follow(const core::Pose2& pose, std::span<const core::Vec2> path, const hal::RobotState& state, float dt_s);
+  /// The action limiters (when the profile has them on): forward speed limited by the echoes
+  /// in front, a turn away from a near obstacle. `state` holds the latest sonar ranges.
+  Command limit(const Command& wanted, const hal::RobotState& state, hal::Micros now_us) const;
+
+ private:
+  Profile profile_;
+  std::size_t progress_ = 0;
+};
+
+}  // namespace fastnav::nav::detail

@@ -1,0 +1,503 @@
+#include "fastnav/navigator/navigator.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+
+#include "control.hpp"
+#include "fastnav/core/costmap.hpp"
+#include "fastnav/core/occupancy.hpp"
+#include "fastnav/core/planner.hpp"
+#include "fastnav/core/replanner.hpp"
+#include "fastnav/core/sonar.hpp"
+#include "planners.hpp"
+
+namespace fastnav::nav {
+
+const char* to_string(NavState s) noexcept {
+  switch (s) {
+    case NavState::idle: return "idle";
+    case NavState::plan: return "plan";
+    case NavState::follow: return "follow";
+    case NavState::replan: return "replan";
+    case NavState::recover: return "recover";
+    case NavState::arrived: return "arrived";
+    case NavState::unreachable: return "unreachable";
+    case NavState::fault: return "fault";
+  }
+  return "?";
+}
+
+namespace {
+
+constexpr std::int32_t kMaxSide = 1024;
+constexpr hal::Micros kPollWait = 250 * hal::kMicrosPerMilli;  // 2.5 SIP periods
+constexpr float kRobotRadius = 0.25F;
+constexpr float kRecoveryTurnRate = core::deg_to_rad(60.0F);
+
+using Clock = std::chrono::steady_clock;
+double micros_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+}
+
+enum class RecoveryStep : std::uint8_t { backup, rotate, done };
+enum class RecoveryKind : std::uint8_t { contact, no_progress, no_path };
+
+}  // namespace
+
+/// The maps are large (1024 x 1024 cells), so they live on the heap, once per navigator.
+struct Maps {
+  core::OccupancyGrid<kMaxSide, kMaxSide> occupancy;
+  core::Costmap<kMaxSide, kMaxSide> costmap;
+  core::CellList<1U << 14> occupancy_changes;
+  core::CellList<1U << 16> cost_changes;
+  core::CellList<1U << 16> pending;  ///< cost changes since the last plan (for D* Lite)
+  core::PathBuffer<1U << 16> path;
+};
+
+class NavigatorImpl {
+ public:
+  explicit NavigatorImpl(hal::RobotBase& robot)
+      : robot_(robot), maps_(std::make_unique<Maps>()), planners_(std::make_unique<detail::Planners>()) {}
+
+  std::string start(const NavigatorSetup& setup);
+  NavState step();
+
+  hal::RobotBase& robot_;
+  std::unique_ptr<Maps> maps_;
+  std::unique_ptr<detail::Planners> planners_;
+  core::Replanner* replanner_ = nullptr;
+  NavigatorSetup setup_{};
+  std::unique_ptr<detail::Control> control_;
+  NavReport report_{};
+  core::CellXY goal_cell_{};
+  core::Pose2 pose_{};
+  hal::RobotState state_{};
+  core::CellSpan pending_{};
+  std::vector<core::Vec2> path_m_;
+  std::uint64_t path_cost_units_ = 0;
+  bool have_state_ = false;
+  hal::Micros first_stamp_ = -1, last_stamp_ = -1, last_plan_us_ = 0;
+  Clock::time_point last_ok_poll_{};
+  // progress and recovery
+  float best_distance_ = 1e30F;
+  hal::Micros best_distance_at_ = 0;
+  int recoveries_since_progress_ = 0;
+  RecoveryStep recovery_step_ = RecoveryStep::done;
+  RecoveryKind recovery_kind_ = RecoveryKind::no_progress;
+  core::Pose2 recovery_from_{};
+  float turned_ = 0.0F, last_heading_ = 0.0F;
+  hal::Micros recovery_step_since_ = 0;
+  bool no_path_recovered_ = false;
+  std::vector<core::CellXY> kept_path_;
+  std::vector<core::CellXY> contacts_;  ///< cells a bumper found occupied
+  NavState ending_ = NavState::idle;    ///< a terminal state waiting for the robot to stop
+  hal::Micros ending_since_ = 0;
+
+ private:
+  void sense();
+  void mark_contact();
+  void plan(bool periodic);
+  void follow();
+  void start_recovery(RecoveryKind kind, const char* why);
+  void recover();
+  void finish(NavState s, std::string reason);
+  bool path_blocked() const;
+  bool changes_touch_path(const core::CellSpan& changes) const;
+  std::uint64_t remaining_cost() const;
+  float distance_to_goal() const { return (setup_.goal - pose_.position).norm(); }
+  hal::Micros now() const { return state_.stamp_us; }
+  void command(float v, float w) { (void)robot_.set_velocity(v, w); }
+  void trace(const char* format, ...) __attribute__((format(printf, 2, 3)));
+  std::size_t nearest_path_index() const;
+};
+
+void NavigatorImpl::trace(const char* format, ...) {
+  if (!setup_.trace) return;
+  char line[256];
+  const int n = std::snprintf(line, sizeof line, "t=%7.2f (%5.2f, %5.2f) ", report_.time_s,
+                              static_cast<double>(pose_.position.x()), static_cast<double>(pose_.position.y()));
+  va_list args;
+  va_start(args, format);
+  std::vsnprintf(line + n, sizeof line - static_cast<std::size_t>(n), format, args);
+  va_end(args);
+  setup_.trace(line);
+}
+
+std::string NavigatorImpl::start(const NavigatorSetup& setup) {
+  if (setup.known_map == nullptr) return "no map given";
+  const core::GridView& map = *setup.known_map;
+  if (map.width > kMaxSide || map.height > kMaxSide)
+    return "map of " + std::to_string(map.width) + " x " + std::to_string(map.height) + " cells is over the controller's " +
+           std::to_string(kMaxSide) + " x " + std::to_string(kMaxSide);
+  setup_ = setup;
+  const core::CellXY s = setup.frame.cell_of(setup.start.position);
+  goal_cell_ = setup.frame.cell_of(setup.goal);
+  auto inside = [&](core::CellXY c) { return c.x >= 0 && c.y >= 0 && c.x < map.width && c.y < map.height; };
+  if (!inside(s)) return "the start is outside the map";
+  if (!inside(goal_cell_)) return "the goal is outside the map";
+  maps_->occupancy.reset(map.width, map.height);
+  if (maps_->costmap.reset(map, setup.frame, setup.profile.costmap) != core::CostmapStatus::ok)
+    return "the costmap cannot take this map and profile";
+  replanner_ = setup.profile.incremental_planner ? planners_->incremental() : planners_->from_scratch();
+  control_ = std::make_unique<detail::Control>(setup.profile);
+  report_ = NavReport{};
+  report_.state = NavState::plan;
+  pending_ = maps_->pending.span();
+  pending_.overflow = true;  // the first plan starts from scratch
+  have_state_ = false;
+  first_stamp_ = last_stamp_ = -1;
+  best_distance_ = 1e30F;
+  recoveries_since_progress_ = 0;
+  no_path_recovered_ = false;
+  contacts_.clear();
+  ending_ = NavState::idle;
+  last_ok_poll_ = Clock::now();
+  (void)robot_.enable_motors(true);
+  return {};
+}
+
+void NavigatorImpl::finish(NavState s, std::string reason) {
+  (void)robot_.stop();
+  report_.reason = std::move(reason);
+  if (s == NavState::fault) {
+    trace("%s %s", to_string(s), report_.reason.c_str());
+    report_.state = s;
+    return;
+  }
+  // Arrived or unreachable: the run ends once the robot stands still.
+  ending_ = s;
+  ending_since_ = now();
+}
+
+void NavigatorImpl::sense() {
+  const Profile& p = setup_.profile;
+  core::SonarParams sonar;
+  sonar.max_range_m = p.sonar_max_range_m;
+  core::CellSpan occ = maps_->occupancy_changes.span();
+  const std::size_t n = std::min<std::size_t>(state_.sonar_count, core::kPioneer2dxFrontRing.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    const hal::SonarSample& sample = state_.sonars[i];
+    if (!sample.fresh) continue;
+    const core::Pose2 sensor = core::compose(pose_, core::kPioneer2dxFrontRing[i].pose());
+    core::SonarReading reading{sample.range_m, sample.range_m < p.sonar_max_range_m - 0.05F};
+    core::SonarParams cone = sonar;
+    if (reading.echo) {
+      const core::Vec2 point = sensor.position + sample.range_m * core::direction(sensor.heading);
+      // Beyond the decision distance an echo is not acted on: it only clears the way to it
+      // (a no-echo reading whose range ends just before the echo).
+      if ((point - pose_.position).norm() > kRobotRadius + p.decision_distance_m) {
+        reading.echo = false;
+        cone.max_range_m = std::max(0.0F, sample.range_m - setup_.frame.resolution_m);
+      }
+    }
+    maps_->occupancy.integrate(setup_.frame, sensor, reading, cone, occ);
+  }
+  core::CellSpan costs = maps_->cost_changes.span();
+  if (occ.size > 0 || occ.overflow) maps_->costmap.update(maps_->occupancy, occ, costs);
+  for (std::uint32_t i = 0; i < costs.size; ++i) pending_.push(costs.data[i]);
+  if (costs.overflow) pending_.overflow = true;
+  if (costs.size > 0 && (report_.state == NavState::follow) && (path_blocked() || changes_touch_path(costs)))
+    report_.state = NavState::replan;
+}
+
+void NavigatorImpl::mark_contact() {
+  // The contact lies on the bumper side, at the robot's edge: mark the cells there.
+  core::CellSpan occ = maps_->occupancy_changes.span();
+  const bool front = state_.front_bumpers != 0 || (state_.rear_bumpers == 0 && state_.left_wheel_mps + state_.right_wheel_mps >= 0.0F);
+  // The bumper ring spans +-90 degrees; mark the arc in front of the pressed side, one cell
+  // deep past the robot's edge (the obstacle's face).
+  for (int k = -4; k <= 4; ++k) {
+    const float a = pose_.heading + (front ? 0.0F : core::kPi) + core::deg_to_rad(15.0F * static_cast<float>(k));
+    for (const float depth : {0.04F, 0.12F}) {
+      const core::Vec2 at = pose_.position + (kRobotRadius + depth) * core::direction(a);
+      const core::CellXY c = setup_.frame.cell_of(at);
+      maps_->occupancy.mark_occupied(c, occ);
+      contacts_.push_back(c);
+    }
+  }
+  core::CellSpan costs = maps_->cost_changes.span();
+  maps_->costmap.update(maps_->occupancy, occ, costs);
+  for (std::uint32_t i = 0; i < costs.size; ++i) pending_.push(costs.data[i]);
+  if (costs.overflow) pending_.overflow = true;
+}
+
+bool NavigatorImpl::path_blocked() const {
+  const core::GridView view = maps_->costmap.view();
+  const std::size_t from = nearest_path_index();
+  for (std::uint32_t i = static_cast<std::uint32_t>(from) + 1; i < maps_->path.size; ++i) {
+    const core::Cost c = view.at(maps_->path.cells[i]);
+    if (c == core::cost::lethal || c == core::cost::inscribed) return true;
+  }
+  return false;
+}
+
+bool NavigatorImpl::changes_touch_path(const core::CellSpan& changes) const {
+  if (changes.overflow) return true;
+  const float r_cells = setup_.profile.corridor_m / setup_.frame.resolution_m;
+  const std::size_t from = nearest_path_index();
+  for (std::uint32_t k = 0; k < changes.size; ++k) {
+    const core::CellXY c = changes.data[k];
+    for (std::uint32_t i = static_cast<std::uint32_t>(from); i < maps_->path.size; ++i) {
+      const core::CellXY p = maps_->path.cells[i];
+      const float dx = static_cast<float>(p.x - c.x), dy = static_cast<float>(p.y - c.y);
+      if (dx * dx + dy * dy <= r_cells * r_cells) return true;
+    }
+  }
+  return false;
+}
+
+std::size_t NavigatorImpl::nearest_path_index() const {
+  std::size_t best = 0;
+  float best_d = 1e30F;
+  for (std::uint32_t i = 0; i < maps_->path.size; ++i) {
+    const float d = (setup_.frame.center_of(maps_->path.cells[i]) - pose_.position).squaredNorm();
+    if (d < best_d) {
+      best_d = d;
+      best = i;
+    }
+  }
+  return best;
+}
+
+std::uint64_t NavigatorImpl::remaining_cost() const {
+  const core::GridView view = maps_->costmap.view();
+  std::uint64_t units = 0;
+  for (std::uint32_t i = static_cast<std::uint32_t>(nearest_path_index()) + 1; i < maps_->path.size; ++i) {
+    const core::CellXY a = maps_->path.cells[i - 1], b = maps_->path.cells[i];
+    const std::uint32_t base = (a.x != b.x && a.y != b.y) ? core::step::diagonal : core::step::straight;
+    const std::uint32_t e = core::step::enter_cost(base, view.at(b), core::cost::free_space);
+    if (e == core::step::blocked) return UINT64_MAX;
+    units += e;
+  }
+  return units;
+}
+
+void NavigatorImpl::plan(bool periodic) {
+  core::CellXY start = setup_.frame.cell_of(pose_.position);
+  const core::GridView view = maps_->costmap.view();
+  if (view.at(start) >= core::cost::inscribed) {
+    // The robot stands in the inflated zone of something it just sensed: plan from the
+    // nearest free cell around it; the follower drives there first.
+    float best = 1e30F;
+    const core::CellXY c0 = start;
+    for (std::int32_t dy = -6; dy <= 6; ++dy)
+      for (std::int32_t dx = -6; dx <= 6; ++dx) {
+        const core::CellXY c{c0.x + dx, c0.y + dy};
+        const float d = static_cast<float>(dx * dx + dy * dy);
+        if (view.at(c) < core::cost::inscribed && d < best) {
+          best = d;
+          start = c;
+        }
+      }
+  }
+  core::PlanOptions options;
+  options.unknown_as = core::cost::free_space;
+  core::PathSpan span{maps_->path.cells.data(), static_cast<std::uint32_t>(maps_->path.cells.size()), 0};
+  // A periodic replan must not lose the current path if the new one is not adopted.
+  std::vector<core::CellXY>& keep = kept_path_;
+  const bool had_path = maps_->path.size > 0;
+  const std::uint64_t current_cost = had_path ? remaining_cost() : UINT64_MAX;
+  if (periodic) keep.assign(maps_->path.cells.begin(), maps_->path.cells.begin() + maps_->path.size);
+  const auto t0 = Clock::now();
+  const core::PlanResult r = replanner_->replan(view, start, goal_cell_, pending_, options, span);
+  report_.replan_us.push_back(micros_since(t0));
+  report_.replan_expansions.push_back(r.expansions);
+  trace("plan%s from (%d,%d): %s, cost %.1f cells, %u expansions", periodic ? " (periodic)" : "", start.x, start.y,
+        core::to_string(r.status), r.cost(), r.expansions);
+  pending_ = maps_->pending.span();
+  last_plan_us_ = now();
+  if (r.status != core::PlanStatus::found) {
+    maps_->path.size = 0;
+    if (r.status == core::PlanStatus::no_path || r.status == core::PlanStatus::start_blocked ||
+        r.status == core::PlanStatus::goal_blocked) {
+      if (!no_path_recovered_) {
+        start_recovery(RecoveryKind::no_path, "no path");
+        return;
+      }
+      finish(NavState::unreachable, std::string("no path to the goal in the sensed map (") + core::to_string(r.status) +
+                                        ") after clearing and re-sensing the surroundings");
+      return;
+    }
+    finish(NavState::fault, std::string("planner: ") + core::to_string(r.status));
+    return;
+  }
+  if (periodic && had_path && static_cast<double>(r.cost_units) >= static_cast<double>(setup_.profile.replan_keep_fraction) * static_cast<double>(current_cost)) {
+    std::copy(keep.begin(), keep.end(), maps_->path.cells.begin());  // keep the route we are on
+    maps_->path.size = static_cast<std::uint32_t>(keep.size());
+    report_.state = NavState::follow;
+    return;
+  }
+  maps_->path.size = span.size;
+  path_m_.clear();
+  path_m_.push_back(pose_.position);
+  for (std::uint32_t i = 1; i < span.size; ++i) path_m_.push_back(setup_.frame.center_of(maps_->path.cells[i]));
+  if (span.size <= 1) path_m_.push_back(setup_.goal);
+  else path_m_.back() = setup_.goal;
+  if (!report_.paths.empty()) ++report_.replans;
+  report_.paths.push_back(path_m_);
+  control_->reset_path();
+  no_path_recovered_ = false;
+  report_.state = NavState::follow;
+}
+
+void NavigatorImpl::start_recovery(RecoveryKind kind, const char* why) {
+  ++report_.recoveries;
+  if (++recoveries_since_progress_ > setup_.profile.max_recoveries) {
+    finish(NavState::unreachable, std::string("boxed in: ") + std::to_string(setup_.profile.max_recoveries) +
+                                      " recoveries without progress (last: " + why + ")");
+    return;
+  }
+  trace("recover: %s (%d since progress)", why, recoveries_since_progress_);
+  recovery_kind_ = kind;
+  recovery_from_ = pose_;
+  recovery_step_ = kind == RecoveryKind::no_path ? RecoveryStep::rotate : RecoveryStep::backup;
+  recovery_step_since_ = now();
+  turned_ = 0.0F;
+  last_heading_ = pose_.heading;
+  if (kind == RecoveryKind::contact) mark_contact();
+  if (kind != RecoveryKind::contact) {
+    // Forget what was sensed nearby, then look again: a false echo must not wall us in.
+    core::CellSpan occ = maps_->occupancy_changes.span();
+    maps_->occupancy.forget_disc(setup_.frame, pose_.position, setup_.profile.clear_radius_m, occ);
+    // What a bumper touched is no sonar's guess: it stays.
+    for (const core::CellXY c : contacts_) maps_->occupancy.mark_occupied(c, occ);
+    core::CellSpan costs = maps_->cost_changes.span();
+    maps_->costmap.update(maps_->occupancy, occ, costs);
+    for (std::uint32_t i = 0; i < costs.size; ++i) pending_.push(costs.data[i]);
+    if (costs.overflow) pending_.overflow = true;
+  }
+  if (kind == RecoveryKind::no_path) no_path_recovered_ = true;
+  report_.state = NavState::recover;
+}
+
+void NavigatorImpl::recover() {
+  const Profile& p = setup_.profile;
+  const float elapsed = static_cast<float>(now() - recovery_step_since_) / 1e6F;
+  switch (recovery_step_) {
+    case RecoveryStep::backup: {
+      const float backed = (pose_.position - recovery_from_.position).norm();
+      if (backed >= p.backup_distance_m || state_.rear_bumpers != 0 ||
+          elapsed > 2.0F * p.backup_distance_m / p.backup_speed_mps + 1.0F) {
+        command(0.0F, 0.0F);
+        recovery_step_ = recovery_kind_ == RecoveryKind::contact ? RecoveryStep::done : RecoveryStep::rotate;
+        recovery_step_since_ = now();
+        turned_ = 0.0F;
+        last_heading_ = pose_.heading;
+      } else {
+        command(-p.backup_speed_mps, 0.0F);
+      }
+      break;
+    }
+    case RecoveryStep::rotate: {
+      turned_ += std::fabs(core::wrap_angle(pose_.heading - last_heading_));
+      last_heading_ = pose_.heading;
+      const float goal = core::deg_to_rad(p.recovery_rotate_deg);
+      if (turned_ >= goal || elapsed > goal / kRecoveryTurnRate * 2.0F + 2.0F) {
+        command(0.0F, 0.0F);
+        recovery_step_ = RecoveryStep::done;
+      } else {
+        command(0.0F, kRecoveryTurnRate);
+      }
+      break;
+    }
+    case RecoveryStep::done:
+      break;
+  }
+  if (recovery_step_ == RecoveryStep::done) {
+    maps_->path.size = 0;
+    report_.state = NavState::replan;
+  }
+}
+
+void NavigatorImpl::follow() {
+  const Profile& p = setup_.profile;
+  if (state_.left_stall || state_.right_stall || state_.front_bumpers != 0) {
+    start_recovery(RecoveryKind::contact, "stalled against an obstacle");
+    return;
+  }
+  const float d = distance_to_goal();
+  // Progress: closer to the goal, or (going round something) well away from the last recovery.
+  const bool moved_on = report_.recoveries > 0 && (pose_.position - recovery_from_.position).norm() > 1.0F;
+  if (d < best_distance_ - p.progress_m || moved_on) {
+    best_distance_ = std::min(d, best_distance_);
+    best_distance_at_ = now();
+    recoveries_since_progress_ = 0;
+    if (moved_on) recovery_from_ = pose_;
+  } else if (static_cast<float>(now() - best_distance_at_) / 1e6F > p.progress_timeout_s) {
+    best_distance_at_ = now();
+    start_recovery(RecoveryKind::no_progress, "no progress toward the goal");
+    return;
+  }
+  const detail::Command wanted = control_->follow(pose_, path_m_, state_, 0.1F);
+  if (wanted.arrived) {
+    finish(NavState::arrived, {});
+    return;
+  }
+  const detail::Command limited = control_->limit(wanted, state_, now());
+  command(limited.v_mps, limited.w_radps);
+}
+
+NavState NavigatorImpl::step() {
+  if (is_terminal(report_.state) || report_.state == NavState::idle) return report_.state;
+  const hal::BaseStatus s = robot_.poll(state_, kPollWait);
+  if (s != hal::BaseStatus::ok) {
+    const double silent = std::chrono::duration<double>(Clock::now() - last_ok_poll_).count();
+    if (silent > static_cast<double>(setup_.profile.link_fault_timeout_s) || s == hal::BaseStatus::not_connected)
+      finish(NavState::fault, std::string("robot link: ") + hal::to_string(s));
+    return report_.state;
+  }
+  last_ok_poll_ = Clock::now();
+  const auto t0 = Clock::now();
+  const core::Pose2 previous = pose_;
+  pose_ = core::compose(setup_.start, state_.odometry);
+  if (first_stamp_ < 0) {
+    first_stamp_ = state_.stamp_us;
+    best_distance_at_ = state_.stamp_us;
+  } else {
+    report_.path_length_m += static_cast<double>((pose_.position - previous.position).norm());
+  }
+  last_stamp_ = state_.stamp_us;
+  report_.time_s = static_cast<double>(last_stamp_ - first_stamp_) / 1e6;
+  report_.trajectory.push_back(pose_.position);
+  ++report_.cycles;
+  sense();
+  if (ending_ != NavState::idle) {
+    const bool still = std::fabs(state_.left_wheel_mps) < 0.005F && std::fabs(state_.right_wheel_mps) < 0.005F;
+    if (still || now() - ending_since_ > 3 * hal::kMicrosPerSecond) {
+      report_.state = ending_;
+      trace("%s %s", to_string(ending_), report_.reason.c_str());
+    } else {
+      (void)robot_.stop();
+    }
+  } else if (report_.time_s > static_cast<double>(setup_.profile.max_time_s)) {
+    finish(NavState::fault, "time-out: no arrival within " + std::to_string(setup_.profile.max_time_s) + " s");
+  } else {
+    if (report_.state == NavState::follow && now() - last_plan_us_ > static_cast<hal::Micros>(setup_.profile.replan_period_s * 1e6F))
+      plan(true);
+    if (report_.state == NavState::plan || report_.state == NavState::replan) plan(false);
+    if (report_.state == NavState::recover) recover();
+    else if (report_.state == NavState::follow) follow();
+  }
+  report_.cycle_us.push_back(micros_since(t0));
+  return report_.state;
+}
+
+Navigator::Navigator(hal::RobotBase& robot) : impl_(std::make_unique<NavigatorImpl>(robot)) {}
+Navigator::~Navigator() = default;
+std::string Navigator::start(const NavigatorSetup& setup) { return impl_->start(setup); }
+NavState Navigator::step() { return impl_->step(); }
+NavState Navigator::run() {
+  while (!is_terminal(step())) {
+  }
+  return impl_->report_.state;
+}
+NavState Navigator::state() const noexcept { return impl_->report_.state; }
+const NavReport& Navigator::report() const noexcept { return impl_->report_; }
+const core::OccupancyGridBase& Navigator::occupancy() const noexcept { return impl_->maps_->occupancy; }
+core::GridView Navigator::costmap() const noexcept { return impl_->maps_->costmap.view(); }
+core::Pose2 Navigator::pose() const noexcept { return impl_->pose_; }
+
+}  // namespace fastnav::nav

@@ -1,0 +1,119 @@
+#include "fastnav/navigator/profile.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <functional>
+
+namespace fastnav::nav {
+namespace {
+
+using Setter = std::function<std::string(Profile&, const std::string&)>;
+
+std::optional<double> number(const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+Setter real(float Profile::*field, double lo, double hi) {
+  return [field, lo, hi](Profile& p, const std::string& text) -> std::string {
+    const auto v = number(text);
+    if (!v || *v < lo || *v > hi) return "'" + text + "' is not a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+    p.*field = static_cast<float>(*v);
+    return {};
+  };
+}
+
+Setter integer(int Profile::*field, int lo, int hi) {
+  return [field, lo, hi](Profile& p, const std::string& text) -> std::string {
+    const auto v = number(text);
+    if (!v || *v != std::floor(*v) || *v < lo || *v > hi) return "'" + text + "' is not a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+    p.*field = static_cast<int>(*v);
+    return {};
+  };
+}
+
+Setter flag(bool Profile::*field) {
+  return [field](Profile& p, const std::string& text) -> std::string {
+    if (text == "1" || text == "true" || text == "on") p.*field = true;
+    else if (text == "0" || text == "false" || text == "off") p.*field = false;
+    else return "'" + text + "' is not on/off";
+    return {};
+  };
+}
+
+const std::map<std::string, Setter>& setters() {
+  static const std::map<std::string, Setter> table = {
+      {"decision_distance_m", real(&Profile::decision_distance_m, 0.0, 10.0)},
+      {"sonar_max_range_m", real(&Profile::sonar_max_range_m, 0.2, 10.0)},
+      {"inflation_radius_m", [](Profile& p, const std::string& t) -> std::string {
+         const auto v = number(t);
+         if (!v || *v < static_cast<double>(p.costmap.inscribed_radius_m) || *v > 3.0) return "'" + t + "' is not an inflation radius (inscribed radius .. 3 m)";
+         p.costmap.inflation_radius_m = static_cast<float>(*v);
+         return {};
+       }},
+      {"corridor_m", real(&Profile::corridor_m, 0.0, 5.0)},
+      {"replan_period_s", real(&Profile::replan_period_s, 0.1, 3600.0)},
+      {"replan_keep_fraction", real(&Profile::replan_keep_fraction, 0.0, 1.0)},
+      {"incremental_planner", flag(&Profile::incremental_planner)},
+      {"max_speed_mps", real(&Profile::max_speed_mps, 0.01, 2.2)},
+      {"max_turn_rate_deg_s", real(&Profile::max_turn_rate_deg_s, 1.0, 500.0)},
+      {"accel_mps2", real(&Profile::accel_mps2, 0.01, 2.0)},
+      {"rot_accel_deg_s2", real(&Profile::rot_accel_deg_s2, 1.0, 500.0)},
+      {"lookahead_m", real(&Profile::lookahead_m, 0.05, 5.0)},
+      {"goal_tolerance_m", real(&Profile::goal_tolerance_m, 0.01, 2.0)},
+      {"action_limiters", flag(&Profile::action_limiters)},
+      {"stop_distance_m", real(&Profile::stop_distance_m, 0.0, 5.0)},
+      {"slow_distance_m", real(&Profile::slow_distance_m, 0.0, 10.0)},
+      {"slow_speed_mps", real(&Profile::slow_speed_mps, 0.0, 2.2)},
+      {"avoid_distance_m", real(&Profile::avoid_distance_m, 0.0, 5.0)},
+      {"avoid_speed_mps", real(&Profile::avoid_speed_mps, 0.0, 2.2)},
+      {"avoid_turn_deg", real(&Profile::avoid_turn_deg, 0.0, 90.0)},
+      {"backup_distance_m", real(&Profile::backup_distance_m, 0.0, 2.0)},
+      {"backup_speed_mps", real(&Profile::backup_speed_mps, 0.01, 1.0)},
+      {"recovery_rotate_deg", real(&Profile::recovery_rotate_deg, 0.0, 720.0)},
+      {"clear_radius_m", real(&Profile::clear_radius_m, 0.0, 5.0)},
+      {"max_recoveries", integer(&Profile::max_recoveries, 0, 100)},
+      {"progress_timeout_s", real(&Profile::progress_timeout_s, 1.0, 3600.0)},
+      {"progress_m", real(&Profile::progress_m, 0.01, 10.0)},
+      {"max_time_s", real(&Profile::max_time_s, 1.0, 86400.0)},
+      {"link_fault_timeout_s", real(&Profile::link_fault_timeout_s, 0.1, 60.0)},
+  };
+  return table;
+}
+
+}  // namespace
+
+std::optional<Profile> named_profile(const std::string& name) {
+  Profile p;
+  if (name == "fastnav") return p;
+  if (name == "m1") {
+    p.name = "m1";
+    p.decision_distance_m = 0.05F;
+    p.action_limiters = false;
+    return p;
+  }
+  if (name == "m2") {
+    p.name = "m2";
+    p.decision_distance_m = 0.225F;
+    p.action_limiters = true;
+    return p;
+  }
+  return std::nullopt;
+}
+
+std::string profile_parameter_names() {
+  std::string names;
+  for (const auto& [key, setter] : setters()) names += (names.empty() ? "" : ", ") + key;
+  return names;
+}
+
+std::string set_parameter(Profile& profile, const std::string& key, const std::string& value) {
+  const auto it = setters().find(key);
+  if (it == setters().end()) return "unknown parameter '" + key + "' (" + profile_parameter_names() + ")";
+  const std::string error = it->second(profile, value);
+  return error.empty() ? error : key + ": " + error;
+}
+
+}  // namespace fastnav::nav

@@ -1,0 +1,165 @@
+// The navigator's state machine on the in-process simulator: arrival, replanning around what
+// the map lacked, recovery after contact, the unreachable result, and a failing link.
+#include <catch2/catch.hpp>
+
+#include <memory>
+
+#include "fastnav/host_sim/simulated_base.hpp"
+#include "fastnav/host_sim/world.hpp"
+#include "fastnav/navigator/navigator.hpp"
+
+namespace {
+
+using namespace fastnav;
+using nav::NavState;
+
+void box(host_sim::World& w, float x0, float y0, float x1, float y1) {
+  const core::GridFrame& f = w.frame();
+  const core::CellXY lo = f.cell_of({x0 + 0.001F, y0 + 0.001F}), hi = f.cell_of({x1 - 0.001F, y1 - 0.001F});
+  for (std::int32_t y = lo.y; y <= hi.y; ++y)
+    for (std::int32_t x = lo.x; x <= hi.x; ++x) w.grid().set({x, y}, core::cost::lethal);
+}
+
+/// A known map (a room) and a world that may hold more, a simulated robot and a navigator.
+struct Run {
+  explicit Run(const char* profile_name = "fastnav", float w = 8.0F, float h = 6.0F)
+      : known(host_sim::World::room(w, h)), world(host_sim::World::room(w, h)), profile(*nav::named_profile(profile_name)) {}
+
+  NavState go(core::Pose2 start, core::Vec2 goal) {
+    base = std::make_unique<host_sim::SimulatedBase>(world, start);
+    REQUIRE(base->connect(0) == hal::BaseStatus::ok);
+    navigator = std::make_unique<nav::Navigator>(*base);
+    nav::NavigatorSetup setup;
+    const core::GridView view = known.view();
+    setup.known_map = &view;
+    setup.frame = known.frame();
+    setup.start = start;
+    setup.goal = goal;
+    setup.profile = profile;
+    setup.trace = [this](const std::string& line) { log += line + "\n"; };
+    REQUIRE(navigator->start(setup).empty());
+    return navigator->run();
+  }
+  float distance_to(core::Vec2 goal) const { return (base->model().true_pose().position - goal).norm(); }
+
+  host_sim::World known, world;
+  nav::Profile profile;
+  std::unique_ptr<host_sim::SimulatedBase> base;
+  std::unique_ptr<nav::Navigator> navigator;
+  std::string log;  ///< the navigator's trace, shown when a check fails
+};
+
+}  // namespace
+
+TEST_CASE("navigator: an empty room: plan once, drive straight, stop at the goal") {
+  Run r;
+  const core::Vec2 goal{6.5F, 3.0F};
+  CHECK(r.go({{1.5F, 3.0F}, 0.0F}, goal) == NavState::arrived);
+  const nav::NavReport& rep = r.navigator->report();
+  CHECK(r.distance_to(goal) < r.profile.goal_tolerance_m + 0.05F);
+  CHECK(rep.replans == 0);
+  CHECK(rep.recoveries == 0);
+  CHECK(rep.path_length_m == Approx(5.0).margin(0.3));
+  CHECK(r.base->model().stalled_steps() == 0);
+  CHECK(r.base->model().velocity_mps() == Approx(0.0F).margin(0.02F));
+  CHECK(rep.time_s < 25.0);
+}
+
+TEST_CASE("navigator: a box the map lacks: sensed, replanned around, no contact") {
+  Run r;
+  box(r.world, 3.5F, 2.5F, 4.3F, 3.5F);  // across the straight line
+  const core::Vec2 goal{6.5F, 3.0F};
+  CHECK(r.go({{1.5F, 3.0F}, 0.0F}, goal) == NavState::arrived);
+  const nav::NavReport& rep = r.navigator->report();
+  CHECK(rep.replans >= 1);
+  CHECK(r.base->model().stalled_steps() == 0);
+  CHECK(r.distance_to(goal) < r.profile.goal_tolerance_m + 0.05F);
+  // It went round: some point of the trajectory is well off the straight line.
+  float off = 0.0F;
+  for (const core::Vec2& p : rep.trajectory) off = std::max(off, std::fabs(p.y() - 3.0F));
+  CHECK(off > 0.6F);
+}
+
+TEST_CASE("navigator: a goal walled off by boxes the map lacks is reported unreachable") {
+  Run r;
+  box(r.world, 5.0F, 1.0F, 5.3F, 5.0F);  // a wall of boxes across the room, floor to ceiling
+  box(r.world, 5.0F, 0.0F, 5.3F, 1.0F);
+  box(r.world, 5.0F, 5.0F, 5.3F, 6.0F);
+  CHECK(r.go({{1.5F, 3.0F}, 0.0F}, {6.5F, 3.0F}) == NavState::unreachable);
+  const nav::NavReport& rep = r.navigator->report();
+  CHECK_FALSE(rep.reason.empty());
+  CHECK(rep.time_s < static_cast<double>(r.profile.max_time_s));
+  CHECK(r.base->model().velocity_mps() == Approx(0.0F).margin(0.02F));
+  INFO(rep.reason);
+  CHECK(r.base->model().true_pose().position.x() < 5.0F);
+}
+
+TEST_CASE("navigator: M1 sees late, touches, recovers and still arrives") {
+  Run r("m1");
+  box(r.world, 3.5F, 2.5F, 4.3F, 3.5F);
+  const core::Vec2 goal{6.5F, 3.0F};
+  const NavState end = r.go({{1.5F, 3.0F}, 0.0F}, goal);
+  INFO(r.log);
+  CHECK(end == NavState::arrived);
+  CHECK(r.navigator->report().replans >= 1);
+  CHECK(r.distance_to(goal) < r.profile.goal_tolerance_m + 0.05F);
+}
+
+namespace {
+/// A robot whose link fails after a few states.
+class FailingBase final : public hal::RobotBase {
+ public:
+  hal::BaseStatus connect(hal::Micros) override { return hal::BaseStatus::ok; }
+  hal::BaseStatus enable_motors(bool) override { return hal::BaseStatus::ok; }
+  hal::BaseStatus set_velocity(float, float) override { return hal::BaseStatus::ok; }
+  hal::BaseStatus stop() override {
+    ++stops;
+    return hal::BaseStatus::ok;
+  }
+  hal::BaseStatus emergency_stop() override { return hal::BaseStatus::ok; }
+  hal::BaseStatus poll(hal::RobotState& s, hal::Micros) override {
+    if (++polls > 5) return hal::BaseStatus::link_fault;
+    s.stamp_us = polls * 100000;
+    ++s.sequence;
+    s.sonar_count = 8;
+    return hal::BaseStatus::ok;
+  }
+  hal::RobotIdentity identity() const override { return {}; }
+  void disconnect() override {}
+  int polls = 0, stops = 0;
+};
+}  // namespace
+
+TEST_CASE("navigator: a link that stays down ends the run as a fault, with the robot told to stop") {
+  const host_sim::World known = host_sim::World::room(8.0F, 6.0F);
+  FailingBase robot;
+  nav::Navigator navigator(robot);
+  nav::NavigatorSetup setup;
+  const core::GridView view = known.view();
+  setup.known_map = &view;
+  setup.frame = known.frame();
+  setup.start = {{1.5F, 3.0F}, 0.0F};
+  setup.goal = {6.5F, 3.0F};
+  setup.profile.link_fault_timeout_s = 0.2F;
+  REQUIRE(navigator.start(setup).empty());
+  CHECK(navigator.run() == NavState::fault);
+  CHECK(navigator.report().reason.find("link") != std::string::npos);
+  CHECK(robot.stops >= 1);
+}
+
+TEST_CASE("navigator: bad set-ups are refused with a reason") {
+  const host_sim::World known = host_sim::World::room(8.0F, 6.0F);
+  FailingBase robot;
+  nav::Navigator navigator(robot);
+  nav::NavigatorSetup setup;
+  CHECK_FALSE(navigator.start(setup).empty());  // no map
+  const core::GridView view = known.view();
+  setup.known_map = &view;
+  setup.frame = known.frame();
+  setup.start = {{1.5F, 3.0F}, 0.0F};
+  setup.goal = {60.0F, 3.0F};
+  CHECK(navigator.start(setup).find("goal") != std::string::npos);
+  setup.goal = {6.0F, 3.0F};
+  setup.start = {{-1.0F, 3.0F}, 0.0F};
+  CHECK(navigator.start(setup).find("start") != std::string::npos);
+}
