@@ -4,7 +4,10 @@ add_library(fastnav_core STATIC
   src/planner.cpp
   src/sonar.cpp
   src/occupancy.cpp
-  src/costmap.cpp)
+  src/costmap.cpp
+  src/follower.cpp
+  src/action_limiter.cpp
+  src/dstar_lite.cpp)
 add_library(fastnav::core ALIAS fastnav_core)
 target_include_directories(fastnav_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_options(fastnav_core PRIVATE -fno-exceptions -fno-rtti)

@@ -4,6 +4,8 @@
 #include <string>
 
 #include "fastnav/cli/cli.hpp"
+#include "fastnav/host_sim/simulated_base.hpp"
+#include "fastnav/host_sim/world.hpp"
 #include "fastnav/pioneer/pioneer_base.hpp"
 #include "fastnav/posix/clock.hpp"
 #include "fastnav/posix/robot_address.hpp"
@@ -46,6 +48,37 @@ fastnav::cli::OpenedRobot open_pioneer(const std::string& text, const fastnav::h
   return out;
 }
 
+/// The in-process simulator as the tool's simulated robot: a copy of the world, the Pioneer
+/// model and its RobotBase in simulated time.
+class InProcessRobot final : public fastnav::cli::SimulatedRobot {
+ public:
+  InProcessRobot(fastnav::host_sim::World world, const fastnav::core::Pose2& start, std::uint64_t seed)
+      : world_(std::move(world)), base_(world_, start, options(seed)) {}
+  fastnav::hal::RobotBase& base() override { return base_; }
+  fastnav::core::Pose2 true_pose() const override { return base_.model().true_pose(); }
+  std::uint64_t contact_steps() const override { return base_.model().stalled_steps(); }
+
+ private:
+  static fastnav::host_sim::SimulatedBaseOptions options(std::uint64_t seed) {
+    fastnav::host_sim::SimulatedBaseOptions o;
+    o.model.seed = seed;
+    return o;
+  }
+  fastnav::host_sim::World world_;
+  fastnav::host_sim::SimulatedBase base_;
+};
+
+std::unique_ptr<fastnav::cli::SimulatedRobot> open_simulator(const fastnav::core::GridView& world,
+                                                             const fastnav::core::GridFrame& frame,
+                                                             const fastnav::core::Pose2& start, std::uint64_t seed) {
+  using namespace fastnav;
+  auto grid = std::make_unique<host_sim::WorldGrid>();
+  if (grid->resize(world.width, world.height) != core::GridStatus::ok) return nullptr;
+  for (std::int32_t y = 0; y < world.height; ++y)
+    for (std::int32_t x = 0; x < world.width; ++x) grid->set({x, y}, world.at({x, y}));
+  return std::make_unique<InProcessRobot>(host_sim::World(std::move(grid), frame), start, seed);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -54,5 +87,6 @@ int main(int argc, char** argv) {
   platform.clock = &clock;
   platform.open_robot = [](const std::string& address) { return open_pioneer(address, clock); };
   platform.sleep = [](fastnav::hal::Micros us) { fastnav::posix::sleep_us(us); };
+  platform.open_simulator = open_simulator;
   return fastnav::cli::run(argc, argv, platform);
 }

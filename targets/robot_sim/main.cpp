@@ -88,6 +88,12 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
     robot_sim::serve_pty(*pty.value(), model, settings);
   }  // the endpoint's destructor removes the symlink
+  // The ground truth at the end, for whoever checks a run from outside (tests, scripts).
+  const core::Pose2 truth = model.true_pose();
+  std::printf("fastnav-robot-sim: final true pose %.3f %.3f %.1f, contact steps %llu\n",
+              static_cast<double>(truth.position.x()), static_cast<double>(truth.position.y()),
+              static_cast<double>(truth.heading) * 180.0 / 3.14159265358979323846,
+              static_cast<unsigned long long>(model.stalled_steps()));
   if (!o.quiet) std::fprintf(stderr, "fastnav-robot-sim: stopped\n");
   return 0;
 }

@@ -16,9 +16,12 @@
 
 #include "alloc_counter.hpp"
 #include "fastnav/core/planner.hpp"
+#include "fastnav/core/dstar_lite.hpp"
 #include "fastnav/core/costmap.hpp"
 #include "fastnav/core/occupancy.hpp"
 #include "fastnav/core/sonar.hpp"
+#include "fastnav/core/follower.hpp"
+#include "fastnav/core/action_limiter.hpp"
 
 using namespace fastnav::core;
 using fastnav::test::AllocCounts;
@@ -337,4 +340,121 @@ TEST_CASE("no-alloc: building and updating the costmap allocates nothing", "[all
   const AllocCounts counts = stop_counting();
   CHECK(counts.total() == 0);
   CHECK(flips > 0);
+}
+
+TEST_CASE("no-alloc: path following and the safety actions allocate nothing", "[alloc]") {
+  // An L of 10 cm cell centres, driven in closed loop; then every stop status; then the limiter.
+  static std::array<Vec2, 41> path;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const float s = 0.1F * static_cast<float>(i);
+    path[i] = i <= 20 ? Vec2{s, 0.0F} : Vec2{2.0F, s - 2.0F};
+  }
+  static std::array<Vec2, 1> one{Vec2{1.0F, 1.0F}};
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  std::array<SonarReading, 8> readings{};
+  for (std::size_t i = 0; i < readings.size(); ++i) readings[i] = SonarReading{0.3F + 0.1F * static_cast<float>(i), i % 3 != 0};
+  bool arrived = false;
+  unsigned statuses = 0;
+  float checksum = 0.0F;
+
+  start_counting();
+  PurePursuitFollower follower;
+  Pose2 pose{Vec2{0.0F, 0.0F}, kPi};  // facing away: it turns on the spot first
+  Velocity current{};
+  for (int k = 0; k < 1000 && !arrived; ++k) {
+    const FollowResult r = follower.step(pose, path, current, 0.1F);
+    arrived = r.arrived();
+    pose.position += r.command.v_mps * 0.1F * direction(pose.heading);
+    pose.heading = wrap_angle(pose.heading + r.command.w_radps * 0.1F);
+    current = r.command;
+  }
+  const std::array<FollowResult, 6> stops{
+      follow_path(pose, std::span<const Vec2>{}, 0, current, 0.1F, FollowerParams{}),
+      follow_path(pose, one, 0, current, 0.1F, FollowerParams{}),
+      follow_path(Pose2{Vec2{nan, 0.0F}, 0.0F}, path, 0, current, 0.1F, FollowerParams{}),
+      follow_path(pose, path, 0, Velocity{nan, 0.0F}, 0.1F, FollowerParams{}),
+      follow_path(pose, path, 0, current, 0.0F, FollowerParams{}),
+      follow_path(pose, path, 0, current, 0.1F, FollowerParams{.lookahead_m = -1.0F}),
+  };
+  for (const FollowResult& r : stops) statuses |= 1U << static_cast<unsigned>(r.status);
+  for (unsigned s = 0; s <= static_cast<unsigned>(FollowStatus::bad_params); ++s) (void)to_string(static_cast<FollowStatus>(s));
+
+  const EchoPoints echoes = front_ring_echoes(readings);
+  const LimiterParams limits;
+  const float box_distance = front_box_distance(echoes.span(), limits);
+  const float limited = forward_speed_limit(echoes.span(), 0.5F, limits);
+  checksum += forward_speed_limit(echoes.span(), -0.2F, limits);
+  const AvoidFront avoid = avoid_front(echoes.span(), limits, Turn::none);
+  checksum += avoid.max_speed_mps;
+  for (const Vec2& p : echoes.span()) checksum += within_decision_distance(p, kDecisionDistanceM2, 0.25F) ? 1.0F : 0.0F;
+  const AllocCounts counts = stop_counting();
+
+  CHECK(counts.total() == 0);
+  CHECK(arrived);
+  CHECK(statuses == ((1U << static_cast<unsigned>(FollowStatus::empty_path)) |
+                     (1U << static_cast<unsigned>(FollowStatus::single_point_path)) |
+                     (1U << static_cast<unsigned>(FollowStatus::bad_pose)) |
+                     (1U << static_cast<unsigned>(FollowStatus::bad_velocity)) |
+                     (1U << static_cast<unsigned>(FollowStatus::bad_dt)) |
+                     (1U << static_cast<unsigned>(FollowStatus::bad_params))));
+  CHECK(echoes.count == 5);
+  CHECK(box_distance < 1.0F);  // sonar 4's echo is in the box ...
+  CHECK(limited < 0.2F);       // ... and slows the robot
+  CHECK(avoid.active);
+  CHECK(std::isfinite(checksum));
+}
+
+TEST_CASE("no-alloc: D* Lite's start-overs, repairs and errors allocate nothing", "[alloc]") {
+  // Constructed in place inside the counted region, so nothing lazy hides in the first call.
+  static DStarLite<64, 64> dstar;
+  static Grid<64, 64> map;
+  static Grid<80, 80> too_large;
+  static PathBuffer<64 * 64> dstar_path;
+  static CellList<256> dstar_changes;
+  static std::array<PlanStatus, 512> statuses;
+  std::size_t count = 0, found = 0, repairs = 0;
+  std::destroy_at(&dstar);
+  start_counting();
+  std::construct_at(&dstar);
+  (void)map.resize(64, 64, cost::free_space);
+  (void)too_large.resize(80, 80);
+  for (std::int32_t y = 0; y < 60; ++y) map.set({32, y}, cost::lethal);
+  PlanOptions o;
+  CellXY start{2, 2};
+  CellSpan changed = dstar_changes.span();
+  for (int step = 0; step < 300 && count < statuses.size(); ++step) {
+    PathSpan path = dstar_path.span();
+    if (step % 50 == 49) o.unknown_as = o.unknown_as == cost::lethal ? cost::free_space : cost::lethal;
+    const PlanResult r = dstar.replan(map.view(), start, {60, 2}, changed, o, path);
+    statuses[count++] = r.status;
+    found += r.status == PlanStatus::found ? 1U : 0U;
+    repairs += dstar.last_stats().started_over ? 0U : 1U;
+    if (r.status == PlanStatus::found && path.size > 1) start = path.data[1];
+    if (start == CellXY{60, 2}) start = {2, 2};
+    changed = dstar_changes.span();
+    // A box appears ahead, an old one is cleared, the wall's gap opens and closes.
+    const CellXY box{start.x + 3, start.y + (step % 5) - 2};
+    if (map.set(box, step % 3 == 0 ? cost::free_space : cost::lethal)) changed.push(box);
+    if (map.set({32, 60 + step % 4}, step % 7 == 0 ? cost::lethal : cost::free_space)) changed.push({32, 60 + step % 4});
+  }
+  // The errors and a full start-over by an overflowed span.
+  PathSpan path = dstar_path.span();
+  CellSpan overflowed = dstar_changes.span();
+  overflowed.overflow = true;
+  o = PlanOptions{};
+  statuses[count++] = dstar.replan(map.view(), {2, 2}, {60, 2}, overflowed, o, path).status;
+  o.weight = 2.0F;
+  statuses[count++] = dstar.replan(map.view(), {2, 2}, {60, 2}, changed, o, path).status;
+  o = PlanOptions{};
+  statuses[count++] = dstar.replan(too_large.view(), {2, 2}, {60, 2}, changed, o, path).status;
+  statuses[count++] = dstar.replan(map.view(), {32, 0}, {60, 2}, changed, o, path).status;
+  const AllocCounts counts = stop_counting();
+  CHECK(counts.total() == 0);
+  CHECK(found >= 250);
+  CHECK(repairs >= 250);
+  REQUIRE(count >= 4);
+  CHECK(statuses[count - 4] == PlanStatus::found);
+  CHECK(statuses[count - 3] == PlanStatus::bad_options);
+  CHECK(statuses[count - 2] == PlanStatus::map_too_large);
+  CHECK(statuses[count - 1] == PlanStatus::start_blocked);
 }

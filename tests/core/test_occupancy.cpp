@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <memory>
 #include <vector>
 
 #include "fastnav/core/occupancy.hpp"
@@ -145,4 +146,30 @@ TEST_CASE("occupancy: bad poses and readings change nothing; sizes are checked")
   CHECK_FALSE(occupancy.reset(0, 5));
   CHECK(occupancy.width() == 20);
   CHECK(occupancy.reset(64, 64));
+}
+
+TEST_CASE("occupancy: a bumper contact marks a cell for certain; forgetting a disc returns it to unknown") {
+  auto g = std::make_unique<OccupancyGrid<40, 40>>();
+  REQUIRE(g->reset(40, 40));
+  CellList<64> list;
+  CellSpan changed = list.span();
+  CHECK(g->mark_occupied({10, 10}, changed));
+  CHECK(g->state({10, 10}) == CellState::occupied);
+  CHECK(g->log_odds({10, 10}) == g->model().clamp_max);
+  CHECK(changed.size == 1);
+  CHECK_FALSE(g->mark_occupied({40, 3}, changed));  // outside: refused, nothing listed
+  CHECK(g->mark_occupied({10, 10}, changed));       // already occupied: no state change
+  CHECK(changed.size == 1);
+
+  g->mark_occupied({12, 10}, changed);
+  g->mark_occupied({20, 20}, changed);
+  changed = list.span();
+  // A disc of 0.25 m around (1.05, 1.05), the centre of cell (10, 10): (12, 10) is 0.2 m away.
+  CHECK(g->forget_disc(frame, {1.05F, 1.05F}, 0.25F, changed) == 2);
+  CHECK(g->state({10, 10}) == CellState::unknown);
+  CHECK(g->state({12, 10}) == CellState::unknown);
+  CHECK(g->state({20, 20}) == CellState::occupied);  // outside the disc
+  CHECK(changed.size == 2);
+  CHECK(g->forget_disc(frame, {1.05F, 1.05F}, -1.0F, changed) == 0);  // bad radius: nothing
+  CHECK(g->forget_disc(frame, {std::nanf(""), 1.0F}, 1.0F, changed) == 0);
 }

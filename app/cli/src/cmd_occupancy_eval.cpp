@@ -11,72 +11,38 @@
 
 #include "commands.hpp"
 #include "fastnav/core/costmap.hpp"
+#include "fastnav/scenarios/scenario.hpp"
 #include "stats.hpp"
 
 namespace fastnav::cli {
 namespace {
 
 constexpr std::int32_t kMaxSide = 200;
-using WorldGrid = core::Grid<kMaxSide, kMaxSide>;
 
-struct Box {
-  float x0, y0, x1, y1;  // metres
+// The worlds come from the scenarios library (the same ones `fastnav sim` drives through);
+// the eval adds the scripted route and where to look at the first box once it is removed.
+struct Route {
+  std::vector<core::Vec2> route;  // a closed loop of waypoints, metres
+  core::Pose2 clear_view;         // where the robot looks at the first box when it is removed
 };
 
-struct World {
-  std::int32_t width = 0, height = 0;  // cells of 10 cm
-  std::vector<Box> walls;              // in the known map and the world
-  std::vector<Box> unknown_boxes;      // in the world only
-  std::vector<core::Vec2> route;       // a closed loop of waypoints, metres
-  core::Pose2 clear_view;              // where the robot looks at the first box when it is removed
-};
-
-World make_world(const std::string& name) {
-  World w;
+Route make_route(const std::string& name) {
+  Route w;
   if (name == "office") {
-    // 16 m x 10 m: a dividing wall with two doorways, a loop through both rooms, four boxes.
-    w.width = 160;
-    w.height = 100;
-    w.walls = {{7.9F, 0.0F, 8.1F, 3.5F}, {7.9F, 4.7F, 8.1F, 5.3F}, {7.9F, 6.5F, 8.1F, 10.0F}};
-    w.unknown_boxes = {{3.0F, 2.0F, 3.6F, 2.6F}, {4.5F, 6.8F, 5.1F, 7.4F}, {11.0F, 2.5F, 11.8F, 3.1F},
-                       {12.0F, 6.5F, 12.6F, 7.3F}};
+    // A loop through both rooms of the 16 m x 10 m office.
     w.route = {{1.2F, 1.2F}, {6.5F, 1.2F}, {6.5F, 4.1F}, {14.5F, 4.1F}, {14.5F, 8.8F}, {9.5F, 8.8F},
                {9.5F, 5.9F}, {1.2F, 5.9F}};
     w.clear_view = core::Pose2{core::Vec2{1.4F, 2.3F}, 0.0F};
   } else {
-    // The paper's room: 6 m x 8 m, two boxes the known map lacks (O1, O2).
-    w.width = 60;
-    w.height = 80;
-    w.unknown_boxes = {{2.2F, 3.0F, 2.8F, 3.6F}, {3.3F, 4.6F, 3.9F, 5.2F}};
+    // Around the paper's room, past O1 and O2.
     w.route = {{1.0F, 1.0F}, {5.0F, 1.0F}, {5.0F, 7.0F}, {1.0F, 7.0F}};
     w.clear_view = core::Pose2{core::Vec2{1.0F, 3.3F}, 0.0F};
   }
   return w;
 }
 
-void paint(WorldGrid& g, const core::GridFrame& f, const Box& b, core::Cost c) {
-  const core::CellXY lo = f.cell_of({b.x0 + 0.001F, b.y0 + 0.001F}), hi = f.cell_of({b.x1 - 0.001F, b.y1 - 0.001F});
-  for (std::int32_t y = lo.y; y <= hi.y; ++y)
-    for (std::int32_t x = lo.x; x <= hi.x; ++x) g.set({x, y}, c);
-}
-
-void build(WorldGrid& g, const World& w, const core::GridFrame& f, bool with_boxes) {
-  g.resize(w.width, w.height);
-  for (std::int32_t x = 0; x < w.width; ++x) {
-    g.set({x, 0}, core::cost::lethal);
-    g.set({x, w.height - 1}, core::cost::lethal);
-  }
-  for (std::int32_t y = 0; y < w.height; ++y) {
-    g.set({0, y}, core::cost::lethal);
-    g.set({w.width - 1, y}, core::cost::lethal);
-  }
-  for (const Box& b : w.walls) paint(g, f, b, core::cost::lethal);
-  if (with_boxes)
-    for (const Box& b : w.unknown_boxes) paint(g, f, b, core::cost::lethal);
-}
-
 // Poses along the route, one per 100 ms sweep: 0.25 m/s on the legs, 45 deg/s in the corners.
-std::vector<core::Pose2> scripted_route(const World& w) {
+std::vector<core::Pose2> scripted_route(const Route& w) {
   std::vector<core::Pose2> poses;
   const float step = 0.025F, turn = core::deg_to_rad(4.5F);
   for (std::size_t i = 0; i < w.route.size(); ++i) {
@@ -106,17 +72,17 @@ int occupancy_eval_command(const OccupancyEvalArgs& args) {
     std::fprintf(stderr, "fastnav occupancy-eval: unknown world '%s' (room, office)\n", args.world.c_str());
     return 2;
   }
-  const World w = make_world(args.world);
-  const core::GridFrame frame{0.1F, core::Vec2::Zero()};
-  auto truth = std::make_unique<WorldGrid>();
-  auto known = std::make_unique<WorldGrid>();
-  build(*truth, w, frame, true);
-  build(*known, w, frame, false);
+  const Route w = make_route(args.world);
+  scenarios::Scenario scenario = args.world == "office" ? scenarios::two_room_office() : scenarios::paper_room(2);
+  const core::GridFrame frame = scenario.frame;
+  host_sim::WorldGrid* truth = &scenario.world.grid();
+  const scenarios::KnownMap* known = scenario.known.get();
+  const std::int32_t width = known->width(), height = known->height();
   auto occupancy = std::make_unique<core::OccupancyGrid<kMaxSide, kMaxSide>>();
   auto costmap = std::make_unique<core::Costmap<kMaxSide, kMaxSide>>();
   auto occ_changes = std::make_unique<core::CellList<16384>>();
   auto cost_changes = std::make_unique<core::CellList<65536>>();
-  occupancy->reset(w.width, w.height);
+  occupancy->reset(width, height);
   if (costmap->reset(known->view(), frame, core::CostmapParams{}) != core::CostmapStatus::ok) return 2;
   const core::SonarParams sonar;
   core::Random rng(args.seed);
@@ -143,8 +109,8 @@ int occupancy_eval_command(const OccupancyEvalArgs& args) {
 
   // Score over the cells the sonars observed (any evidence at all).
   Scorer s;
-  for (std::int32_t y = 0; y < w.height; ++y) {
-    for (std::int32_t x = 0; x < w.width; ++x) {
+  for (std::int32_t y = 0; y < height; ++y) {
+    for (std::int32_t x = 0; x < width; ++x) {
       const bool truly = truth->at({x, y}) == core::cost::lethal;
       if (!truly && costmap->at({x, y}) == core::cost::lethal) ++s.false_lethal;
       if (occupancy->log_odds({x, y}) == 0) continue;
@@ -162,10 +128,10 @@ int occupancy_eval_command(const OccupancyEvalArgs& args) {
                             : 0.0;
 
   // Take the first box away and look at where it stood until no cell of it is marked.
-  paint(*truth, frame, w.unknown_boxes.front(), core::cost::free_space);
-  const Box& gone = w.unknown_boxes.front();
-  const core::CellXY lo = frame.cell_of({gone.x0 + 0.001F, gone.y0 + 0.001F});
-  const core::CellXY hi = frame.cell_of({gone.x1 - 0.001F, gone.y1 - 0.001F});
+  const scenarios::Box& gone = scenario.unknown_obstacles.front();
+  scenarios::paint(*truth, frame, gone, core::cost::free_space);
+  const scenarios::CellRange cells = scenarios::cells_of(gone, frame);
+  const core::CellXY lo = cells.lo, hi = cells.hi;
   auto still_marked = [&] {
     for (std::int32_t y = lo.y; y <= hi.y; ++y)
       for (std::int32_t x = lo.x; x <= hi.x; ++x)
@@ -193,7 +159,7 @@ int occupancy_eval_command(const OccupancyEvalArgs& args) {
     std::printf("%s\n", j.dump(2).c_str());
   } else {
     std::printf("occupancy-eval: world %s (%dx%d cells of 10 cm), seed %llu, %zu sweeps of 8 sonars\n",
-                args.world.c_str(), w.width, w.height, static_cast<unsigned long long>(args.seed), micros.size());
+                args.world.c_str(), width, height, static_cast<unsigned long long>(args.seed), micros.size());
     std::printf("  occupied precision %.3f, recall %.3f over observed cells (%zu true, %zu false, %zu missed)\n",
                 precision, recall, s.true_positive, s.false_positive, s.false_negative);
     std::printf("  truly free cells lethal in the costmap: %zu\n", s.false_lethal);

@@ -2,6 +2,7 @@
 // The tool's commands; cli.cpp parses the command line into these arguments.
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "fastnav/cli/platform.hpp"
 #include "fastnav/core/planner.hpp"
@@ -47,5 +48,41 @@ struct ProbeArgs {
   bool json = false;
 };
 int probe_command(const ProbeArgs& args, const Platform& platform);
+
+struct SimArgs {
+  std::string scenario = "paper-room";  ///< paper-room, random, office-1000, two-room-office
+  int obstacles = 2;                     ///< paper-room: 0, 1 (O1) or 2 (O1 and O2)
+  std::string mode = "m2";               ///< m1, m2, fastnav
+  std::uint64_t seed = 1;                ///< the simulator's sonar noise (and a random scenario)
+  std::uint64_t seed_from = 1, seed_to = 1;  ///< --seeds A..B for random scenarios
+  bool table = false;
+  bool json = false;
+  bool trace = false;
+  std::string png;
+  std::string config;              ///< a JSON object of profile parameters
+  std::vector<std::string> set;    ///< KEY=VALUE profile overrides, after the config file
+};
+int sim_command(const SimArgs& args, const Platform& platform);
+
+struct ReplanBenchArgs {
+  std::string map;             ///< a Moving AI .map file; empty: an office floor generated from the seed
+  std::size_t episodes = 10;
+  std::uint64_t seed = 1;
+  bool json = false;
+};
+int replan_bench_command(const ReplanBenchArgs& args);
+
+struct RunArgs {
+  std::string robot;  ///< tcp:HOST:PORT or serial:DEVICE[@BAUD]
+  std::string map;    ///< Moving AI .map: the known map
+  double resolution_m = 0.1;
+  double start_x = 0, start_y = 0, start_heading_deg = 0;
+  double goal_x = 0, goal_y = 0;
+  std::string mode = "fastnav";
+  std::vector<std::string> set;
+  bool json = false;
+  bool trace = false;
+};
+int run_command(const RunArgs& args, const Platform& platform);
 
 }  // namespace fastnav::cli

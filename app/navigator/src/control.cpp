@@ -49,7 +49,7 @@ Command Control::follow(const core::Pose2& pose, std::span<const core::Vec2> pat
   return Command{r.command.v_mps, r.command.w_radps, r.arrived()};
 }
 
-Command Control::limit(const Command& wanted, const hal::RobotState& state, hal::Micros now_us) const {
+Command Control::limit(const Command& wanted, const hal::RobotState& state, hal::Micros now_us) {
   if (!profile_.action_limiters) return wanted;
   std::array<core::SonarReading, 8> readings{};
   for (std::size_t i = 0; i < readings.size() && i < state.sonar_count; ++i) {
@@ -61,11 +61,15 @@ Command Control::limit(const Command& wanted, const hal::RobotState& state, hal:
   const core::LimiterParams params = limiter_params(profile_);
   Command out = wanted;
   out.v_mps = core::forward_speed_limit(echoes.span(), wanted.v_mps, params);
-  const core::AvoidFront avoid = core::avoid_front(echoes.span(), params);
+  if (!profile_.avoid_front) return out;
+  const core::AvoidFront avoid = core::avoid_front(echoes.span(), params, static_cast<core::Turn>(avoid_turn_));
+  avoid_turn_ = static_cast<std::int8_t>(avoid.active ? avoid.turn : core::Turn::none);
   if (avoid.active) {
     out.v_mps = std::min(out.v_mps, avoid.max_speed_mps);
-    // Turn away only as much as it takes: the planner's path, not the reflex, steers.
-    out.w_radps += avoid.turn_rad;
+    // ARIA asks for a 15 degree heading change each cycle; here it is a turn-rate bias of 15
+    // degrees per second, so the planner's path, not the reflex, does most of the steering.
+    const float max_w = core::deg_to_rad(profile_.max_turn_rate_deg_s);
+    out.w_radps = std::clamp(out.w_radps + avoid.turn_rad, -max_w, max_w);
   }
   return out;
 }

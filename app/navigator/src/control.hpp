@@ -25,11 +25,12 @@ class Control {
   Command follow(const core::Pose2& pose, std::span<const core::Vec2> path, const hal::RobotState& state, float dt_s);
   /// The action limiters (when the profile has them on): forward speed limited by the echoes
   /// in front, a turn away from a near obstacle. `state` holds the latest sonar ranges.
-  Command limit(const Command& wanted, const hal::RobotState& state, hal::Micros now_us) const;
+  Command limit(const Command& wanted, const hal::RobotState& state, hal::Micros now_us);
 
  private:
   Profile profile_;
   std::size_t progress_ = 0;
+  std::int8_t avoid_turn_ = 0;  ///< the side avoid_front turned to last cycle (ARIA keeps it)
 };
 
 }  // namespace fastnav::nav::detail

@@ -139,6 +139,7 @@ std::string NavigatorImpl::start(const NavigatorSetup& setup) {
   if (!inside(s)) return "the start is outside the map";
   if (!inside(goal_cell_)) return "the goal is outside the map";
   maps_->occupancy.reset(map.width, map.height);
+  maps_->occupancy.set_model(setup.profile.sonar_model);
   if (maps_->costmap.reset(map, setup.frame, setup.profile.costmap) != core::CostmapStatus::ok)
     return "the costmap cannot take this map and profile";
   replanner_ = setup.profile.incremental_planner ? planners_->incremental() : planners_->from_scratch();
@@ -193,6 +194,9 @@ void NavigatorImpl::sense() {
         cone.max_range_m = std::max(0.0F, sample.range_m - setup_.frame.resolution_m);
       }
     }
+    core::InverseSonarModel model = p.sonar_model;
+    if (reading.echo && sample.range_m < p.near_echo_m) model.hit_fraction = p.near_hit_fraction;
+    maps_->occupancy.set_model(model);
     maps_->occupancy.integrate(setup_.frame, sensor, reading, cone, occ);
   }
   core::CellSpan costs = maps_->cost_changes.span();

@@ -1,7 +1,9 @@
 #pragma once
-// The planners a navigator can replan with, sized for the largest map it takes.
+// The planners a navigator can replan with, sized for the largest map it takes: the fast A*
+// from scratch (the paper's approach) and D* Lite, which repairs its last search.
 #include <memory>
 
+#include "fastnav/core/dstar_lite.hpp"
 #include "fastnav/core/planner.hpp"
 #include "fastnav/core/replanner.hpp"
 
@@ -12,11 +14,17 @@ class Planners {
   static constexpr std::int32_t kMaxSide = 1024;
   Planners() : astar_(std::make_unique<core::FastAStar<kMaxSide, kMaxSide>>()), scratch_(*astar_) {}
   core::Replanner* from_scratch() noexcept { return &scratch_; }
-  core::Replanner* incremental() noexcept { return &scratch_; }
+  /// Allocated on first use (about 30 MB for 1024 x 1024 cells).
+  core::Replanner* incremental() {
+    if (!dstar_) dstar_ = std::make_unique<core::DStarLite<kMaxSide, kMaxSide>>();
+    dstar_->reset();
+    return dstar_.get();
+  }
 
  private:
   std::unique_ptr<core::FastAStar<kMaxSide, kMaxSide>> astar_;
   core::FromScratchReplanner scratch_;
+  std::unique_ptr<core::DStarLite<kMaxSide, kMaxSide>> dstar_;
 };
 
 }  // namespace fastnav::nav::detail

@@ -53,6 +53,20 @@ const std::map<std::string, Setter>& setters() {
          p.costmap.inflation_radius_m = static_cast<float>(*v);
          return {};
        }},
+      {"inscribed_radius_m", [](Profile& p, const std::string& t) -> std::string {
+         const auto v = number(t);
+         if (!v || *v < 0.05 || *v > static_cast<double>(p.costmap.inflation_radius_m)) return "'" + t + "' is not an inscribed radius (0.05 m .. the inflation radius)";
+         p.costmap.inscribed_radius_m = static_cast<float>(*v);
+         return {};
+       }},
+      {"sonar_hit_fraction", [](Profile& p, const std::string& t) -> std::string {
+         const auto v = number(t);
+         if (!v || *v < 0.0 || *v > 1.0) return "'" + t + "' is not a fraction in [0, 1]";
+         p.sonar_model.hit_fraction = static_cast<float>(*v);
+         return {};
+       }},
+      {"near_echo_m", real(&Profile::near_echo_m, 0.0, 10.0)},
+      {"near_hit_fraction", real(&Profile::near_hit_fraction, 0.0, 1.0)},
       {"corridor_m", real(&Profile::corridor_m, 0.0, 5.0)},
       {"replan_period_s", real(&Profile::replan_period_s, 0.1, 3600.0)},
       {"replan_keep_fraction", real(&Profile::replan_keep_fraction, 0.0, 1.0)},
@@ -64,6 +78,7 @@ const std::map<std::string, Setter>& setters() {
       {"lookahead_m", real(&Profile::lookahead_m, 0.05, 5.0)},
       {"goal_tolerance_m", real(&Profile::goal_tolerance_m, 0.01, 2.0)},
       {"action_limiters", flag(&Profile::action_limiters)},
+      {"avoid_front", flag(&Profile::avoid_front)},
       {"stop_distance_m", real(&Profile::stop_distance_m, 0.0, 5.0)},
       {"slow_distance_m", real(&Profile::slow_distance_m, 0.0, 10.0)},
       {"slow_speed_mps", real(&Profile::slow_speed_mps, 0.0, 2.2)},

@@ -19,6 +19,12 @@ struct Profile {
   /// "sensors distance parameter"); farther echoes still clear the space before them.
   float decision_distance_m = 5.0F;
   float sonar_max_range_m = 5.0F;  ///< readings at or beyond are "no echo"
+  /// The inverse sonar model (the mapping-tuned default marks only the arc's middle, 15 % of
+  /// the half-angle). Near echoes mark more of the arc: an obstacle at a cone's edge close
+  /// by must not be missed, while far echoes stay narrow so doorways stay open.
+  core::InverseSonarModel sonar_model{};
+  float near_echo_m = 1.0F;              ///< echoes closer than this use near_hit_fraction
+  float near_hit_fraction = 1.0F;
   // --- planning ---
   core::CostmapParams costmap{};
   /// A cost change within this of the path ahead triggers a replan.
@@ -35,9 +41,13 @@ struct Profile {
   float accel_mps2 = 0.3F;
   float rot_accel_deg_s2 = 100.0F;
   float lookahead_m = 0.45F;
-  float goal_tolerance_m = 0.15F;
+  float goal_tolerance_m = 0.10F;
   // --- action limiters (ARIA's ArActionLimiterForwards and ArActionAvoidFront) ---
   bool action_limiters = true;
+  /// ArActionAvoidFront as well: a reflex that turns away from anything within 450 mm in a
+  /// +-70 degree fan. Off by default: it fights the planner's paths, which pass obstacles at
+  /// the inflation distance, and stalls the robot beside them.
+  bool avoid_front = false;
   float stop_distance_m = 0.25F;
   float slow_distance_m = 1.0F;
   float slow_speed_mps = 0.2F;

@@ -1,0 +1,225 @@
+// fastnav sim: the navigation controller on the in-process host simulator. One run, the
+// paper's Table 3 (--table), or a range of random seeds with a summary.
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include "commands.hpp"
+#include "fastnav/render/run_picture.hpp"
+#include "sim_run.hpp"
+#include "stats.hpp"
+
+namespace fastnav::cli {
+namespace {
+
+nlohmann::json run_json(const SimOutcome& o, const std::string& scenario, int obstacles, std::uint64_t seed,
+                        const scenarios::Scenario& s) {
+  const Summary cycle = summarize(o.report.cycle_us), replan = summarize(o.report.replan_us);
+  nlohmann::json j{{"arrived", o.arrived},
+                   {"unreachable", o.unreachable},
+                   {"sim_time_s", o.report.time_s},
+                   {"path_length_m", o.report.path_length_m},
+                   {"replans", o.report.replans},
+                   {"collisions", o.collisions},
+                   {"min_clearance_m", o.min_clearance_m},
+                   {"recoveries", o.report.recoveries},
+                   {"state", nav::to_string(o.report.state)},
+                   {"reason", o.report.reason},
+                   {"mode", o.profile},
+                   {"scenario", scenario},
+                   {"seed", seed},
+                   {"goal_reachable_in_truth", s.goal_reachable_in_truth},
+                   {"truth_path_length_m", s.truth_path_length_m},
+                   {"final_goal_error_m", o.final_goal_error_m},
+                   {"cycles", o.report.cycles},
+                   {"cycle_p99_us", cycle.p99},
+                   {"replan_median_us", replan.median},
+                   {"replan_p99_us", replan.p99}};
+  if (scenario == "paper-room") j["obstacles"] = obstacles;
+  return j;
+}
+
+void print_run(const SimOutcome& o, const scenarios::Scenario& s) {
+  const Summary cycle = summarize(o.report.cycle_us);
+  std::printf("sim %s, mode %s: %s%s%s after %.1f s simulated\n", s.name.c_str(), o.profile.c_str(),
+              nav::to_string(o.report.state), o.report.reason.empty() ? "" : ": ", o.report.reason.c_str(),
+              o.report.time_s);
+  std::printf("  driven %.2f m (shortest in the truth %.2f m), %u replans, %u recoveries, %u collisions, "
+              "min clearance %.3f m, goal error %.3f m\n",
+              o.report.path_length_m, s.truth_path_length_m, o.report.replans, o.report.recoveries, o.collisions,
+              o.min_clearance_m, o.final_goal_error_m);
+  std::printf("  control cycle: median %.1f us, p99 %.1f us over %u cycles\n", cycle.median, cycle.p99, o.report.cycles);
+}
+
+std::string draw(const std::string& path, const scenarios::Scenario& s, const SimOutcome& o, const nav::Navigator* n) {
+  render::RunPicture picture;
+  picture.scenario = &s;
+  picture.occupancy = n != nullptr ? &n->occupancy() : nullptr;
+  picture.trajectory = o.report.trajectory;
+  picture.paths = o.report.paths;
+  return render::write_png(path, picture);
+}
+
+}  // namespace
+
+int sim_command(const SimArgs& a, const Platform& platform) {
+  auto profile = nav::named_profile(a.mode);
+  if (!profile) {
+    std::fprintf(stderr, "fastnav sim: unknown mode '%s' (m1, m2, fastnav)\n", a.mode.c_str());
+    return 2;
+  }
+  if (!a.config.empty()) {
+    std::ifstream in(a.config);
+    nlohmann::json config = nlohmann::json::parse(in, nullptr, false);
+    if (!in || config.is_discarded() || !config.is_object()) {
+      std::fprintf(stderr, "fastnav sim: --config %s: not a readable JSON object\n", a.config.c_str());
+      return 2;
+    }
+    for (const auto& [key, value] : config.items()) {
+      const std::string text = value.is_string() ? value.get<std::string>() : value.dump();
+      const std::string error = nav::set_parameter(*profile, key, text);
+      if (!error.empty()) {
+        std::fprintf(stderr, "fastnav sim: --config %s: %s\n", a.config.c_str(), error.c_str());
+        return 2;
+      }
+    }
+  }
+  for (const std::string& kv : a.set) {
+    const auto eq = kv.find('=');
+    const std::string error = eq == std::string::npos ? "expected KEY=VALUE, got '" + kv + "'"
+                                                      : nav::set_parameter(*profile, kv.substr(0, eq), kv.substr(eq + 1));
+    if (!error.empty()) {
+      std::fprintf(stderr, "fastnav sim: --set: %s\n", error.c_str());
+      return 2;
+    }
+  }
+
+  if (a.table) {
+    // The paper's Table 3: both modes, one and two unknown obstacles, in the paper's room.
+    struct Row {
+      const char* mode;
+      int obstacles;
+      int paper_s;
+    };
+    const Row rows[] = {{"m1", 1, 47}, {"m2", 1, 45}, {"m1", 2, 61}, {"m2", 2, 40}};
+    nlohmann::json runs = nlohmann::json::array();
+    bool all_arrived = true;
+    if (!a.json) {
+      std::printf("Paper's Table 3 in the host simulator: 6 m x 8 m room, 10 cm cells, R (1, 1) to D (5, 7)\n");
+      std::printf("| run | mode | map | paper time s | time s | arrived | path m | replans | recoveries | min clearance m | collisions |\n");
+      std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+    }
+    int index = 0;
+    for (const Row& r : rows) {
+      ++index;
+      nav::Profile p = *nav::named_profile(r.mode);
+      for (const std::string& kv : a.set) {
+        const auto eq = kv.find('=');
+        (void)nav::set_parameter(p, kv.substr(0, eq), kv.substr(eq + 1));  // checked above
+      }
+      const scenarios::Scenario s = scenarios::paper_room(r.obstacles);
+      std::unique_ptr<nav::Navigator> kept;
+      const SimOutcome o = run_scenario(platform, s, SimRunOptions{p, a.seed, a.trace}, &kept);
+      all_arrived = all_arrived && o.arrived;
+      if (a.json) {
+        nlohmann::json j = run_json(o, "paper-room", r.obstacles, a.seed, s);
+        j["paper_time_s"] = r.paper_s;
+        runs.push_back(j);
+      } else {
+        std::printf("| %d | %s | %d obstacle%s | %d | %.1f | %s | %.2f | %u | %u | %.3f | %u |\n", index, r.mode,
+                    r.obstacles, r.obstacles == 1 ? "" : "s", r.paper_s, o.report.time_s, o.arrived ? "yes" : "no",
+                    o.report.path_length_m, o.report.replans, o.report.recoveries, o.min_clearance_m, o.collisions);
+      }
+      if (!a.png.empty() && index == 4) {
+        const std::string error = draw(a.png, s, o, kept.get());
+        if (!error.empty()) {
+          std::fprintf(stderr, "fastnav sim: --png: %s\n", error.c_str());
+          return 2;
+        }
+      }
+    }
+    if (a.json) std::printf("%s\n", runs.dump().c_str());
+    else if (!a.png.empty()) std::printf("picture of run 4 (M2, two obstacles): %s\n", a.png.c_str());
+    return all_arrived ? 0 : 1;
+  }
+
+  if (a.scenario == "random") {
+    nlohmann::json runs = nlohmann::json::array();
+    std::uint32_t arrived = 0, unreachable_reported = 0, unreachable_true = 0, collisions = 0, wrong = 0;
+    std::vector<double> replan_us, cycle_us;
+    for (std::uint64_t seed = a.seed_from; seed <= a.seed_to; ++seed) {
+      const scenarios::Scenario s = scenarios::random_scenario(seed);
+      std::unique_ptr<nav::Navigator> kept;
+      const SimOutcome o = run_scenario(platform, s, SimRunOptions{*profile, seed, a.trace}, &kept);
+      if (!a.png.empty() && seed == a.seed_to) {  // the picture shows the last run
+        const std::string error = draw(a.png, s, o, kept.get());
+        if (!error.empty()) {
+          std::fprintf(stderr, "fastnav sim: --png: %s\n", error.c_str());
+          return 2;
+        }
+      }
+      arrived += o.arrived ? 1U : 0U;
+      unreachable_reported += o.unreachable ? 1U : 0U;
+      unreachable_true += s.goal_reachable_in_truth ? 0U : 1U;
+      collisions += o.collisions;
+      const bool right = s.goal_reachable_in_truth ? o.arrived : o.unreachable;
+      wrong += right ? 0U : 1U;
+      replan_us.insert(replan_us.end(), o.report.replan_us.begin(), o.report.replan_us.end());
+      cycle_us.insert(cycle_us.end(), o.report.cycle_us.begin(), o.report.cycle_us.end());
+      if (a.json) runs.push_back(run_json(o, "random", 0, seed, s));
+      else
+        std::printf("seed %llu: %-11s truth %-11s %6.1f s %6.2f m %3u replans %2u recoveries %u collisions%s%s\n",
+                    static_cast<unsigned long long>(seed), nav::to_string(o.report.state),
+                    s.goal_reachable_in_truth ? "reachable" : "unreachable", o.report.time_s, o.report.path_length_m,
+                    o.report.replans, o.report.recoveries, o.collisions, right ? "" : "   <-- WRONG: ",
+                    right ? "" : o.report.reason.c_str());
+    }
+    const Summary replan = summarize(replan_us), cycle = summarize(cycle_us);
+    const std::uint64_t count = a.seed_to - a.seed_from + 1;
+    if (a.json) {
+      nlohmann::json summary{{"runs", count},
+                             {"arrived", arrived},
+                             {"unreachable_reported", unreachable_reported},
+                             {"unreachable_true", unreachable_true},
+                             {"collisions", collisions},
+                             {"replan_p99_us", replan.p99},
+                             {"wrong", wrong},
+                             {"cycle_p99_us", cycle.p99},
+                             {"replan_median_us", replan.median},
+                             {"mode", profile->name}};
+      for (auto& r : runs) std::printf("%s\n", r.dump().c_str());
+      std::printf("%s\n", summary.dump().c_str());
+    } else {
+      std::printf("%llu runs, mode %s: %u arrived, %u reported unreachable (%u truly unreachable), %u wrong, "
+                  "%u collisions; replan median %.0f us, p99 %.0f us; control cycle p99 %.0f us\n",
+                  static_cast<unsigned long long>(count), profile->name.c_str(), arrived, unreachable_reported,
+                  unreachable_true, wrong, collisions, replan.median, replan.p99, cycle.p99);
+    }
+    return wrong == 0 ? 0 : 1;
+  }
+
+  auto made = scenarios::make_scenario(a.scenario, a.obstacles, a.seed);
+  if (!made.ok()) {
+    std::fprintf(stderr, "fastnav sim: %s\n", made.error.c_str());
+    return 2;
+  }
+  const scenarios::Scenario& s = *made.scenario;
+  std::unique_ptr<nav::Navigator> kept;
+  const SimOutcome o = run_scenario(platform, s, SimRunOptions{*profile, a.seed, a.trace}, &kept);
+  if (a.json) std::printf("%s\n", run_json(o, a.scenario, a.obstacles, a.seed, s).dump().c_str());
+  else print_run(o, s);
+  if (!a.png.empty()) {
+    const std::string error = draw(a.png, s, o, kept.get());
+    if (!error.empty()) {
+      std::fprintf(stderr, "fastnav sim: --png: %s\n", error.c_str());
+      return 2;
+    }
+  }
+  const bool right = s.goal_reachable_in_truth ? o.arrived : o.unreachable;
+  return right ? 0 : 1;
+}
+
+}  // namespace fastnav::cli

@@ -1,0 +1,29 @@
+#pragma once
+// Axis-aligned boxes in metres: walls, doorways and the obstacles a known map lacks.
+#include <cstdint>
+
+#include "fastnav/core/geometry.hpp"
+#include "fastnav/host_sim/world.hpp"
+
+namespace fastnav::scenarios {
+
+/// [x0, x1] x [y0, y1] in metres, x0 <= x1 and y0 <= y1.
+struct Box {
+  float x0 = 0.0F, y0 = 0.0F, x1 = 0.0F, y1 = 0.0F;
+  core::Vec2 centre() const noexcept { return {0.5F * (x0 + x1), 0.5F * (y0 + y1)}; }
+  bool contains(const core::Vec2& p) const noexcept { return p.x() >= x0 && p.x() <= x1 && p.y() >= y0 && p.y() <= y1; }
+  friend constexpr bool operator==(const Box&, const Box&) noexcept = default;
+};
+
+/// The inclusive cell range a box covers: the cells whose inside it overlaps by more than 1 mm,
+/// so a box whose edges lie on cell boundaries covers exactly the cells between them.
+struct CellRange {
+  core::CellXY lo, hi;
+};
+CellRange cells_of(const Box& box, const core::GridFrame& frame) noexcept;
+
+/// Sets every in-map cell of `box` to `value`; cells outside the map are skipped.
+/// O(cells of the box). Allocates nothing.
+void paint(host_sim::WorldGrid& grid, const core::GridFrame& frame, const Box& box, core::Cost value) noexcept;
+
+}  // namespace fastnav::scenarios

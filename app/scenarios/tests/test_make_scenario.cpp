@@ -1,0 +1,61 @@
+#include <catch2/catch.hpp>
+
+#include "fastnav/scenarios/scenario.hpp"
+#include "fastnav/scenarios/truth.hpp"
+
+using namespace fastnav;
+
+TEST_CASE("make_scenario: dispatches on the name") {
+  const scenarios::ScenarioOrError room = scenarios::make_scenario("paper-room", 1, 0);
+  REQUIRE(room.ok());
+  CHECK(room.error.empty());
+  CHECK(room.scenario->name == "paper-room");
+  CHECK(room.scenario->unknown_obstacles.size() == 1);
+
+  const scenarios::ScenarioOrError random = scenarios::make_scenario("random", 0, 7);
+  REQUIRE(random.ok());
+  CHECK(random.scenario->start.position == scenarios::random_scenario(7).start.position);
+
+  const scenarios::ScenarioOrError office = scenarios::make_scenario("two-room-office", 0, 0);
+  REQUIRE(office.ok());
+  CHECK(office.scenario->known->width() == 160);
+  CHECK(office.scenario->unknown_obstacles.size() == 4);
+  CHECK(office.scenario->goal_reachable_in_truth);
+  CHECK(scenarios::scenario_names().size() == 4);
+}
+
+TEST_CASE("make_scenario: an unknown name or obstacle count is an error value") {
+  const scenarios::ScenarioOrError bad = scenarios::make_scenario("maze", 0, 0);
+  CHECK_FALSE(bad.ok());
+  CHECK(bad.error.find("maze") != std::string::npos);
+  CHECK(bad.error.find("paper-room") != std::string::npos);
+  const scenarios::ScenarioOrError too_many = scenarios::make_scenario("paper-room", 3, 0);
+  CHECK_FALSE(too_many.ok());
+  CHECK_FALSE(too_many.error.empty());
+}
+
+TEST_CASE("truth: inflation blocks the cells within 0.25 m of a lethal centre") {
+  host_sim::World w = host_sim::World::room(3.0F, 3.0F);
+  w.grid().set({15, 15}, core::cost::lethal);
+  auto out = std::make_unique<host_sim::WorldGrid>();
+  scenarios::inflate(w.view(), w.frame(), scenarios::kRobotRadiusM, *out);
+  CHECK(out->at({15, 15}) == core::cost::lethal);
+  CHECK(out->at({17, 15}) == core::cost::lethal);  // 0.20 m
+  CHECK(out->at({17, 16}) == core::cost::lethal);  // 0.224 m
+  CHECK(out->at({17, 17}) == core::cost::free_space);  // 0.283 m
+  CHECK(out->at({18, 15}) == core::cost::free_space);  // 0.30 m
+  CHECK(out->at({2, 10}) == core::cost::lethal);   // 0.20 m from the outer wall
+  CHECK(out->at({3, 10}) == core::cost::free_space);
+}
+
+TEST_CASE("truth: a gap narrower than the robot is closed, a wider one open") {
+  // A wall across a 4 m x 3 m room at x = 2 m with a gap of `gap` cells.
+  for (const auto& [gap, open] : {std::pair{4, false}, std::pair{5, true}}) {
+    CAPTURE(gap);
+    host_sim::World w = host_sim::World::room(4.0F, 3.0F);
+    for (std::int32_t y = 0; y < 30; ++y)
+      if (y < 10 || y >= 10 + gap) w.grid().set({20, y}, core::cost::lethal);
+    const scenarios::TruthPath p = scenarios::plan_in_truth(w.view(), w.frame(), {0.55F, 1.5F}, {3.45F, 1.5F});
+    CHECK(p.reachable == open);
+  }
+}
