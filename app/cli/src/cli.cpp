@@ -110,7 +110,7 @@ int run(int argc, char** argv, const Platform& platform) {
       ->check(CLI::IsMember({"paper-room", "random", "office-1000", "two-room-office"}));
   si->add_option("--obstacles", sim.obstacles, "paper-room: unknown obstacles, 1 (O1) or 2 (O1 and O2, default), 0")
       ->check(CLI::IsMember({0, 1, 2}));
-  si->add_option("--mode", sim.mode, "m1 (paper: 50 mm decision distance, no limiters), m2 (default: 225 mm, limiters), fastnav")
+  si->add_option("--mode", sim.mode, "m1 (paper: 50 mm decision distance, no limiters), m2 (225 mm, limiters), fastnav (default: every echo, limiters)")
       ->check(CLI::IsMember({"m1", "m2", "fastnav"}));
   si->add_flag("--table", sim.table, "run the paper's Table 3: M1 and M2 with one and with two obstacles");
   si->add_option("--seeds", seeds, "random scenarios A..B (e.g. 1..200), with a summary")->option_text("A..B");

@@ -52,7 +52,7 @@ int probe_command(const ProbeArgs& args, const Platform& platform);
 struct SimArgs {
   std::string scenario = "paper-room";  ///< paper-room, random, office-1000, two-room-office
   int obstacles = 2;                     ///< paper-room: 0, 1 (O1) or 2 (O1 and O2)
-  std::string mode = "m2";               ///< m1, m2, fastnav
+  std::string mode = "fastnav";          ///< m1, m2, fastnav (the default: every echo, limiters on)
   std::uint64_t seed = 1;                ///< the simulator's sonar noise (and a random scenario)
   std::uint64_t seed_from = 1, seed_to = 1;  ///< --seeds A..B for random scenarios
   bool table = false;

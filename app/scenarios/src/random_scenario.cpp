@@ -11,6 +11,7 @@ namespace fastnav::scenarios {
 namespace {
 
 constexpr float kClearanceM = 0.35F;
+constexpr float kPassableRadiusM = 0.40F;  // gaps boxes leave on a reachable way: 0.8 m at least
 constexpr float kMinSeparationM = 3.0F;
 constexpr int kBoxAttempts = 400;
 constexpr int kPointAttempts = 2000;
@@ -196,14 +197,23 @@ Scenario random_scenario(std::uint64_t seed) {
   l.goal = draw_point(d, truth, p.goal_region, &l.start.position);
 
   TruthPlanner planner;
+  // The margin applies where the known layout allows it (a start or goal may stand nearer a
+  // wall than kPassableRadiusM); elsewhere boxes only must not cut the way.
+  const float keep_radius = planner.plan(truth.view(), frame, l.start.position, l.goal, kPassableRadiusM).reachable
+                                ? kPassableRadiusM
+                                : kRobotRadiusM;
   const std::int32_t wanted = d.between(2, 6);
   for (int attempt = 0; attempt < kBoxAttempts && static_cast<std::int32_t>(l.unknown.size()) < wanted; ++attempt) {
     const Box b = draw_box(d, l.start.position, l.goal, known->width(), known->height());
     if (!box_is_free(truth, b)) continue;
     paint(truth.grid(), frame, b, core::cost::lethal);
     const bool clear = truth.disc_free(l.start.position, kClearanceM) && truth.disc_free(l.goal, kClearanceM);
-    // Only a walled-off goal may be unreachable: elsewhere a box must not cut the way.
-    const bool keeps_way = p.walled_off || planner.plan(truth.view(), frame, l.start.position, l.goal).reachable;
+    // Only a walled-off goal may be unreachable: elsewhere a box must not cut the way, nor
+    // narrow it below what sonars can map as passable (a robot of 0.25 m radius in a gap the
+    // sonar cones cannot resolve is a coin toss, not a test): the way stays open for a disc
+    // of kPassableRadiusM.
+    const bool keeps_way =
+        p.walled_off || planner.plan(truth.view(), frame, l.start.position, l.goal, keep_radius).reachable;
     if (clear && keeps_way) {
       l.unknown.push_back(b);
     } else {

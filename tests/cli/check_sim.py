@@ -1,0 +1,120 @@
+#!/usr/bin/env python3
+"""`fastnav sim` end to end: the paper's Table 3, seed ranges, pictures, JSON keys, bad input.
+
+usage: check_sim.py FASTNAV CASE   (CASE: table, seeds, single, bad-input)
+"""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+RUN_KEYS = ("arrived", "unreachable", "sim_time_s", "path_length_m", "replans", "collisions", "min_clearance_m")
+SUMMARY_KEYS = ("runs", "arrived", "unreachable_reported", "unreachable_true", "collisions", "replan_p99_us")
+
+
+def run(fastnav, *args):
+    return subprocess.run([fastnav, "sim", *args], capture_output=True, text=True, timeout=600)
+
+
+def fail(msg, p=None):
+    print("FAIL:", msg)
+    if p is not None:
+        print("exit", p.returncode, "\nstdout:\n", p.stdout[-3000:], "\nstderr:\n", p.stderr[-3000:])
+    sys.exit(1)
+
+
+def is_png(path):
+    with open(path, "rb") as f:
+        return f.read(8) == b"\x89PNG\r\n\x1a\n"
+
+
+def main():
+    fastnav, case = sys.argv[1:3]
+    if case == "table":
+        with tempfile.TemporaryDirectory() as d:
+            png = os.path.join(d, "table.png")
+            p = run(fastnav, "--table", "--png", png)
+            if p.returncode != 0 or "| 4 | m2 | 2 obstacles | 40 |" not in p.stdout:
+                fail("the table must list the four runs with the paper's times, all arrived", p)
+            if not is_png(png):
+                fail("--png must write a PNG file", p)
+        p = run(fastnav, "--table", "--json")
+        runs = json.loads(p.stdout)
+        if len(runs) != 4 or not all(r["arrived"] for r in runs):
+            fail("both modes with both obstacle sets arrive", p)
+        for r in runs:
+            for k in RUN_KEYS:
+                if k not in r:
+                    fail(f"key {k} missing", p)
+        # The paper's modes may touch an obstacle they sense late; the full-range default must not.
+        q = run(fastnav, "--scenario", "paper-room", "--obstacles", "2", "--json")
+        full = json.loads(q.stdout)
+        if not full["arrived"] or full["collisions"] != 0:
+            fail("the default profile must reach D in the paper room without contact", q)
+        print(json.dumps(runs, indent=1)[:2000])
+    elif case == "seeds":
+        p = run(fastnav, "--seeds", "1..12", "--json")
+        lines = [json.loads(line) for line in p.stdout.splitlines() if line.strip()]
+        if len(lines) != 13:
+            fail("one object per run and a summary", p)
+        summary = lines[-1]
+        for k in SUMMARY_KEYS:
+            if k not in summary:
+                fail(f"summary key {k} missing", p)
+        for r in lines[:-1]:
+            for k in RUN_KEYS:
+                if k not in r:
+                    fail(f"run key {k} missing", p)
+        if summary["runs"] != 12 or summary["unreachable_true"] != 2:
+            fail("12 runs, seeds 5 and 10 walled off", p)
+        if summary["arrived"] + summary["unreachable_reported"] != 12:
+            fail("every run ends arrived or unreachable: no faults, no time-outs", p)
+        # The same seeds give the same runs.
+        q = run(fastnav, "--seeds", "1..12", "--json")
+        timing = ("cycle_p99_us", "replan_median_us", "replan_p99_us")
+        def untimed(text):
+            return [{k: v for k, v in json.loads(l).items() if k not in timing} for l in text.splitlines() if l.strip()]
+        if untimed(q.stdout) != untimed(p.stdout):
+            fail("runs must be deterministic for their seeds (all but the timings)", q)
+        print(summary)
+    elif case == "single":
+        p = run(fastnav, "--scenario", "paper-room", "--obstacles", "1", "--mode", "m1", "--json")
+        j = json.loads(p.stdout)
+        if p.returncode != 0 or not j["arrived"] or j["obstacles"] != 1 or j["mode"] != "m1":
+            fail("paper-room with O1 in M1 arrives", p)
+        p = run(fastnav, "--scenario", "paper-room", "--set", "max_speed_mps=0.2", "--json")
+        slow = json.loads(p.stdout)
+        q = run(fastnav, "--scenario", "paper-room", "--json")
+        fast = json.loads(q.stdout)
+        if not slow["sim_time_s"] > fast["sim_time_s"] * 1.3:
+            fail("--set max_speed_mps=0.2 must slow the run down", p)
+        with tempfile.TemporaryDirectory() as d:
+            cfg = os.path.join(d, "profile.json")
+            with open(cfg, "w") as f:
+                json.dump({"max_speed_mps": 0.2}, f)
+            r = run(fastnav, "--scenario", "paper-room", "--config", cfg, "--json")
+            if json.loads(r.stdout)["sim_time_s"] != slow["sim_time_s"]:
+                fail("--config must set the same parameter as --set", r)
+    elif case == "bad-input":
+        for args, words in [
+            (["--scenario", "moon"], "scenario"),
+            (["--seeds", "5..1"], "--seeds"),
+            (["--seeds", "x"], "--seeds"),
+            (["--set", "warp=1"], "unknown parameter"),
+            (["--set", "max_speed_mps"], "KEY=VALUE"),
+            (["--set", "max_speed_mps=99"], "max_speed_mps"),
+            (["--config", "/nonexistent.json"], "--config"),
+            (["--mode", "m9"], "mode"),
+            (["--png", "/nonexistent/dir/x.png"], "png"),
+        ]:
+            p = run(fastnav, *args)
+            if p.returncode != 2 or words not in p.stderr:
+                fail(f"sim {args} must exit 2 naming {words!r}", p)
+    else:
+        fail(f"unknown case {case}")
+    print("ok")
+
+
+if __name__ == "__main__":
+    main()
