@@ -49,7 +49,8 @@ Command Control::follow(const core::Pose2& pose, std::span<const core::Vec2> pat
   return Command{r.command.v_mps, r.command.w_radps, r.arrived()};
 }
 
-Command Control::limit(const Command& wanted, const hal::RobotState& state, hal::Micros now_us) {
+Command Control::limit(const Command& wanted, const hal::RobotState& state, hal::Micros now_us,
+                       float distance_to_goal_m) {
   if (!profile_.action_limiters) return wanted;
   std::array<core::SonarReading, 8> readings{};
   for (std::size_t i = 0; i < readings.size() && i < state.sonar_count; ++i) {
@@ -58,7 +59,9 @@ Command Control::limit(const Command& wanted, const hal::RobotState& state, hal:
     readings[i] = core::SonarReading{s.range_m, current && s.range_m < profile_.sonar_max_range_m - 0.05F};
   }
   const core::EchoPoints echoes = core::front_ring_echoes(readings);
-  const core::LimiterParams params = limiter_params(profile_);
+  core::LimiterParams params = limiter_params(profile_);
+  if (distance_to_goal_m < params.slow_distance_m)
+    params.stop_distance_m = std::min(params.stop_distance_m, std::max(0.05F, 0.5F * distance_to_goal_m));
   Command out = wanted;
   out.v_mps = core::forward_speed_limit(echoes.span(), wanted.v_mps, params);
   if (!profile_.avoid_front) return out;

@@ -25,7 +25,9 @@ class Control {
   Command follow(const core::Pose2& pose, std::span<const core::Vec2> path, const hal::RobotState& state, float dt_s);
   /// The action limiters (when the profile has them on): forward speed limited by the echoes
   /// in front, a turn away from a near obstacle. `state` holds the latest sonar ranges.
-  Command limit(const Command& wanted, const hal::RobotState& state, hal::Micros now_us);
+  /// Near the goal (`distance_to_goal_m` within the slow distance) the stop distance shrinks:
+  /// a goal may lie closer to a wall than ARIA's 250 mm cruising margin.
+  Command limit(const Command& wanted, const hal::RobotState& state, hal::Micros now_us, float distance_to_goal_m);
 
  private:
   Profile profile_;

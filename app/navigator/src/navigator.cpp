@@ -440,7 +440,7 @@ void NavigatorImpl::follow() {
     finish(NavState::arrived, {});
     return;
   }
-  const detail::Command limited = control_->limit(wanted, state_, now());
+  const detail::Command limited = control_->limit(wanted, state_, now(), d);
   command(limited.v_mps, limited.w_radps);
 }
 

@@ -107,12 +107,14 @@ std::optional<Profile> named_profile(const std::string& name) {
     p.name = "m1";
     p.decision_distance_m = 0.05F;
     p.action_limiters = false;
+    p.incremental_planner = false;
     return p;
   }
   if (name == "m2") {
     p.name = "m2";
     p.decision_distance_m = 0.225F;
     p.action_limiters = true;
+    p.incremental_planner = false;
     return p;
   }
   return std::nullopt;

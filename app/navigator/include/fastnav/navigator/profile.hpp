@@ -26,7 +26,15 @@ struct Profile {
   float near_echo_m = 1.0F;              ///< echoes closer than this use near_hit_fraction
   float near_hit_fraction = 1.0F;
   // --- planning ---
-  core::CostmapParams costmap{};
+  /// Inscribed 0.30 m (the 0.25 m robot plus a margin for what a sonar cone cannot place
+  /// exactly) and a 0.60 m cost band: measured over random seeds 1-200, this cut contacts from
+  /// 17 to 1 against 0.25/0.45, at the price of a few narrow ways given up.
+  core::CostmapParams costmap = [] {
+    core::CostmapParams c;
+    c.inscribed_radius_m = 0.30F;
+    c.inflation_radius_m = 0.60F;
+    return c;
+  }();
   /// A cost change within this of the path ahead triggers a replan.
   float corridor_m = 0.35F;
   /// Replan this often anyway (seconds), keeping the new path only if it is clearly cheaper.
@@ -34,7 +42,9 @@ struct Profile {
   /// Hysteresis: a periodic replan's path replaces the current one only below this fraction
   /// of the current path's remaining cost (against flipping between two near-equal routes).
   float replan_keep_fraction = 0.85F;
-  bool incremental_planner = false;  ///< D* Lite instead of fast A* from scratch
+  /// D* Lite (repairs its last search) instead of the fast A* from scratch (the paper's
+  /// approach, kept by M1 and M2). On a 1000 x 1000 office: p99 per cycle 0.22 ms against 45 ms.
+  bool incremental_planner = true;
   // --- following ---
   float max_speed_mps = 0.4F;
   float max_turn_rate_deg_s = 90.0F;
