@@ -22,3 +22,5 @@ add_test(NAME "robot-sim: bad options, a missing world, a start in an obstacle e
 if(EXISTS ${FASTNAV_SHARED_DIR}/movingai/arena.map)
   add_test(NAME "robot-sim: a Moving AI world at twice real time" COMMAND ${check_probe} world-realtime ${FASTNAV_SHARED_DIR}/movingai/arena.map)
 endif()
+add_test(NAME "run: fastnav run drives fastnav-robot-sim round an unknown box over TCP" COMMAND ${check_probe} run-tcp)
+add_test(NAME "run: fastnav run drives fastnav-robot-sim round an unknown box over a pty" COMMAND ${check_probe} run-pty)

@@ -5,6 +5,7 @@ usage: check_probe.py FASTNAV ROBOT_SIM CASE [MAP]
   CASE: tcp, pty, refused, bad-address, missing-device, robot-sim-options, world-realtime MAP
 """
 import json
+import math
 import os
 import re
 import subprocess
@@ -150,9 +151,60 @@ def main():
             print(j)
         finally:
             sim.stop()
+    elif case in ("run-tcp", "run-pty"):
+        check_run(fastnav, robot_sim, case[4:])
     else:
         fail(f"unknown case {case}")
     print("ok")
+
+
+def write_map(path, width, height, boxes):
+    """A Moving AI .map of a walled room, '@' for the walls and the given boxes (cells)."""
+    rows = []
+    for y in range(height):
+        row = []
+        for x in range(width):
+            wall = x in (0, width - 1) or y in (0, height - 1)
+            boxed = any(x0 <= x <= x1 and y0 <= y <= y1 for (x0, y0, x1, y1) in boxes)
+            row.append("@" if wall or boxed else ".")
+        rows.append("".join(row))
+    with open(path, "w") as f:
+        f.write(f"type octile\nheight {height}\nwidth {width}\nmap\n" + "\n".join(rows) + "\n")
+
+
+def check_run(fastnav, robot_sim, link):
+    """fastnav run drives fastnav-robot-sim, over the real protocol, to the goal of a room whose
+    world holds a box the controller's map lacks; the emulator's ground truth says where it ended."""
+    with tempfile.TemporaryDirectory() as d:
+        known, world = os.path.join(d, "known.map"), os.path.join(d, "world.map")
+        write_map(known, 80, 60, [])
+        write_map(world, 80, 60, [(35, 26, 42, 33)])  # a 0.8 m box across the straight way
+        args = ["--world", world, "--start", "1.0,3.0,0", "--realtime-factor", "4", "--quiet"]
+        if link == "tcp":
+            sim = RobotSim(robot_sim, "--tcp", "127.0.0.1:0", *args)
+            robot = "tcp:127.0.0.1:" + re.search(r"tcp 127\.0\.0\.1:(\d+)", sim.line).group(1)
+        else:
+            sim = RobotSim(robot_sim, "--pty", os.path.join(d, "link"), *args)
+            robot = "serial:" + os.path.join(d, "link")
+        try:
+            p = subprocess.run([fastnav, "run", "--robot", robot, "--map", known, "--start", "1.0,3.0,0",
+                                "--goal", "7.0,3.0", "--json"], capture_output=True, text=True, timeout=300)
+        finally:
+            sim.stop()
+        out = sim.proc.stdout.read()
+        if p.returncode != 0:
+            fail(f"fastnav run over {link} must arrive", p)
+        j = json.loads(p.stdout)
+        m = re.search(r"final true pose (\S+) (\S+) (\S+), contact steps (\d+)", out)
+        if not m:
+            fail(f"fastnav-robot-sim printed no final pose: {out!r}")
+        x, y, contacts = float(m.group(1)), float(m.group(2)), int(m.group(4))
+        error = math.hypot(x - 7.0, y - 3.0)
+        if error > 0.25:
+            fail(f"the emulator's ground truth puts the robot {error:.2f} m from the goal", p)
+        if j["replans"] < 1:
+            fail("the box the map lacks must have been sensed and planned around", p)
+        print(f"{link}: arrived, truth ({x:.2f}, {y:.2f}), {error:.3f} m from the goal, contacts {contacts}, {j}")
 
 
 if __name__ == "__main__":
