@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "fastnav_test/test_rng.hpp"
 #include "fastnav/core/dstar_lite.hpp"
 #include "fastnav/core/occupancy.hpp"
 #include "fastnav/core/planner.hpp"
@@ -34,21 +35,7 @@ PathBuffer<kMaxCells> astar_buffer;
 PathBuffer<kMaxCells> dstar_buffer;
 CellList<1024> change_list;
 
-// A small deterministic generator (splitmix64), identical on every platform.
-struct Rng {
-  std::uint64_t state;
-  std::uint64_t next() noexcept {
-    std::uint64_t z = (state += 0x9E3779B97F4A7C15ULL);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    return z ^ (z >> 31);
-  }
-  std::uint32_t below(std::uint32_t n) noexcept { return static_cast<std::uint32_t>(next() % n); }
-  std::int32_t range(std::int32_t lo, std::int32_t hi) noexcept {  // inclusive
-    return lo + static_cast<std::int32_t>(below(static_cast<std::uint32_t>(hi - lo + 1)));
-  }
-  bool chance(std::uint32_t percent) noexcept { return below(100) < percent; }
-};
+using fastnav::test::Rng;
 
 // ---------------------------------------------------------------------------------------------
 // The rules, written from the documentation (as in test_planner_property.cpp).
