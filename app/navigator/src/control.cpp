@@ -46,7 +46,7 @@ Command Control::follow(const core::Pose2& pose, std::span<const core::Vec2> pat
                                (state.right_wheel_mps - state.left_wheel_mps) / (2.0F / 5.6F)};
   const core::FollowResult r = core::follow_path(pose, path, progress_, current, dt_s, follower_params(profile_));
   progress_ = r.progress;
-  return Command{r.command.v_mps, r.command.w_radps, r.arrived()};
+  return Command{r.command.v_mps, r.command.w_radps, r.arrived(), r.distance_to_goal_m};
 }
 
 Command Control::limit(const Command& wanted, const hal::RobotState& state, hal::Micros now_us,

@@ -13,6 +13,7 @@ struct Command {
   float v_mps = 0.0F;
   float w_radps = 0.0F;
   bool arrived = false;
+  float path_distance_m = 0.0F;  ///< along the path from the robot's place on it to the goal
 };
 
 class Control {

@@ -93,6 +93,8 @@ class NavigatorImpl {
   bool no_path_recovered_ = false;
   std::vector<core::CellXY> kept_path_;
   std::vector<core::CellXY> contacts_;  ///< cells a bumper found occupied
+  int look_closer_count_ = 0;
+  std::unique_ptr<core::Costmap<kMaxSide, kMaxSide>> known_costmap_;  ///< the map alone, inflated
   NavState ending_ = NavState::idle;    ///< a terminal state waiting for the robot to stop
   hal::Micros ending_since_ = 0;
 
@@ -102,6 +104,8 @@ class NavigatorImpl {
   void plan(bool periodic);
   void follow();
   void start_recovery(RecoveryKind kind, const char* why);
+  bool look_closer(core::CellXY start);
+  void forget_around(const core::Vec2& centre, float radius_m);
   void recover();
   void finish(NavState s, std::string reason);
   bool path_blocked() const;
@@ -154,6 +158,8 @@ std::string NavigatorImpl::start(const NavigatorSetup& setup) {
   recoveries_since_progress_ = 0;
   no_path_recovered_ = false;
   contacts_.clear();
+  look_closer_count_ = 0;
+  known_costmap_.reset();
   ending_ = NavState::idle;
   last_ok_poll_ = Clock::now();
   (void)robot_.enable_motors(true);
@@ -321,8 +327,10 @@ void NavigatorImpl::plan(bool periodic) {
         start_recovery(RecoveryKind::no_path, "no path");
         return;
       }
+      if (look_closer(start)) return;
       finish(NavState::unreachable, std::string("no path to the goal in the sensed map (") + core::to_string(r.status) +
-                                        ") after clearing and re-sensing the surroundings");
+                                        ") after clearing, re-sensing and " + std::to_string(look_closer_count_) +
+                                        " closer looks where only sensed obstacles block the way");
       return;
     }
     finish(NavState::fault, std::string("planner: ") + core::to_string(r.status));
@@ -343,8 +351,60 @@ void NavigatorImpl::plan(bool periodic) {
   if (!report_.paths.empty()) ++report_.replans;
   report_.paths.push_back(path_m_);
   control_->reset_path();
+  best_distance_ = 0.0F;  // set to the new path's length
+  for (std::size_t i = 1; i < path_m_.size(); ++i) best_distance_ += (path_m_[i] - path_m_[i - 1]).norm();
   no_path_recovered_ = false;
   report_.state = NavState::follow;
+}
+
+void NavigatorImpl::forget_around(const core::Vec2& centre, float radius_m) {
+  core::CellSpan occ = maps_->occupancy_changes.span();
+  maps_->occupancy.forget_disc(setup_.frame, centre, radius_m, occ);
+  // What a bumper touched is no sonar's guess: it stays.
+  for (const core::CellXY c : contacts_) maps_->occupancy.mark_occupied(c, occ);
+  core::CellSpan costs = maps_->cost_changes.span();
+  maps_->costmap.update(maps_->occupancy, occ, costs);
+  for (std::uint32_t i = 0; i < costs.size; ++i) pending_.push(costs.data[i]);
+  if (costs.overflow) pending_.overflow = true;
+}
+
+// No path in the sensed map. If the known map alone has one, only sensed obstacles block it,
+// and a sonar map can close a way the world leaves open: forget what was sensed where the way
+// is first blocked (and at the goal, if that is blocked), drive there and look again. A
+// bounded number of times: a real wall is sensed again each time, and then the goal is
+// reported unreachable.
+bool NavigatorImpl::look_closer(core::CellXY start) {
+  if (look_closer_count_ >= setup_.profile.max_closer_looks) return false;
+  if (!known_costmap_) {
+    known_costmap_ = std::make_unique<core::Costmap<kMaxSide, kMaxSide>>();
+    if (known_costmap_->reset(*setup_.known_map, setup_.frame, setup_.profile.costmap) != core::CostmapStatus::ok) return false;
+  }
+  core::PlanOptions options;
+  options.unknown_as = core::cost::free_space;
+  core::PathSpan span{maps_->path.cells.data(), static_cast<std::uint32_t>(maps_->path.cells.size()), 0};
+  const core::PlanResult r = planners_->astar().plan(known_costmap_->view(), start, goal_cell_, options, span);
+  maps_->path.size = 0;
+  if (r.status != core::PlanStatus::found) return false;  // the known map itself has no way
+  const core::GridView sensed = maps_->costmap.view();
+  bool cleared = false;
+  for (std::uint32_t i = 0; i < span.size; ++i) {
+    if (sensed.at(span.data[i]) >= core::cost::inscribed) {
+      forget_around(setup_.frame.center_of(span.data[i]), setup_.profile.clear_radius_m);
+      cleared = true;
+      break;
+    }
+  }
+  if (sensed.at(goal_cell_) >= core::cost::inscribed) {
+    forget_around(setup_.goal, setup_.profile.clear_radius_m);
+    cleared = true;
+  }
+  if (!cleared) return false;
+  ++look_closer_count_;
+  ++report_.recoveries;
+  trace("look closer (%d): only sensed obstacles block the known map's way", look_closer_count_);
+  no_path_recovered_ = false;  // the next no-path starts with a fresh look round
+  report_.state = NavState::replan;
+  return true;
 }
 
 void NavigatorImpl::start_recovery(RecoveryKind kind, const char* why) {
@@ -364,14 +424,7 @@ void NavigatorImpl::start_recovery(RecoveryKind kind, const char* why) {
   if (kind == RecoveryKind::contact) mark_contact();
   if (kind != RecoveryKind::contact) {
     // Forget what was sensed nearby, then look again: a false echo must not wall us in.
-    core::CellSpan occ = maps_->occupancy_changes.span();
-    maps_->occupancy.forget_disc(setup_.frame, pose_.position, setup_.profile.clear_radius_m, occ);
-    // What a bumper touched is no sonar's guess: it stays.
-    for (const core::CellXY c : contacts_) maps_->occupancy.mark_occupied(c, occ);
-    core::CellSpan costs = maps_->cost_changes.span();
-    maps_->costmap.update(maps_->occupancy, occ, costs);
-    for (std::uint32_t i = 0; i < costs.size; ++i) pending_.push(costs.data[i]);
-    if (costs.overflow) pending_.overflow = true;
+    forget_around(pose_.position, setup_.profile.clear_radius_m);
   }
   if (kind == RecoveryKind::no_path) no_path_recovered_ = true;
   report_.state = NavState::recover;
@@ -422,22 +475,22 @@ void NavigatorImpl::follow() {
     start_recovery(RecoveryKind::contact, "stalled against an obstacle");
     return;
   }
-  const float d = distance_to_goal();
-  // Progress: closer to the goal, or (going round something) well away from the last recovery.
-  const bool moved_on = report_.recoveries > 0 && (pose_.position - recovery_from_.position).norm() > 1.0F;
-  if (d < best_distance_ - p.progress_m || moved_on) {
-    best_distance_ = std::min(d, best_distance_);
-    best_distance_at_ = now();
-    recoveries_since_progress_ = 0;
-    if (moved_on) recovery_from_ = pose_;
-  } else if (static_cast<float>(now() - best_distance_at_) / 1e6F > p.progress_timeout_s) {
-    best_distance_at_ = now();
-    start_recovery(RecoveryKind::no_progress, "no progress toward the goal");
-    return;
-  }
   const detail::Command wanted = control_->follow(pose_, path_m_, state_, 0.1F);
   if (wanted.arrived) {
     finish(NavState::arrived, {});
+    return;
+  }
+  // Progress is measured along the path being followed, so a long way round counts; a new
+  // path sets the mark to its own length without resetting the clock.
+  const float d = distance_to_goal();
+  const float along = wanted.path_distance_m;
+  if (along < best_distance_ - p.progress_m) {
+    best_distance_ = along;
+    best_distance_at_ = now();
+    recoveries_since_progress_ = 0;
+  } else if (static_cast<float>(now() - best_distance_at_) / 1e6F > p.progress_timeout_s) {
+    best_distance_at_ = now();
+    start_recovery(RecoveryKind::no_progress, "no progress along the path");
     return;
   }
   const detail::Command limited = control_->limit(wanted, state_, now(), d);

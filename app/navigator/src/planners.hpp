@@ -14,6 +14,8 @@ class Planners {
   static constexpr std::int32_t kMaxSide = 1024;
   Planners() : astar_(std::make_unique<core::FastAStar<kMaxSide, kMaxSide>>()), scratch_(*astar_) {}
   core::Replanner* from_scratch() noexcept { return &scratch_; }
+  /// The fast A* itself, for one-off searches beside the replanner's (it keeps no state).
+  core::PlannerBase& astar() noexcept { return *astar_; }
   /// Allocated on first use (about 30 MB for 1024 x 1024 cells).
   core::Replanner* incremental() {
     if (!dstar_) dstar_ = std::make_unique<core::DStarLite<kMaxSide, kMaxSide>>();

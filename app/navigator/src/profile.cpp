@@ -90,6 +90,7 @@ const std::map<std::string, Setter>& setters() {
       {"recovery_rotate_deg", real(&Profile::recovery_rotate_deg, 0.0, 720.0)},
       {"clear_radius_m", real(&Profile::clear_radius_m, 0.0, 5.0)},
       {"max_recoveries", integer(&Profile::max_recoveries, 0, 100)},
+      {"max_closer_looks", integer(&Profile::max_closer_looks, 0, 100)},
       {"progress_timeout_s", real(&Profile::progress_timeout_s, 1.0, 3600.0)},
       {"progress_m", real(&Profile::progress_m, 0.01, 10.0)},
       {"max_time_s", real(&Profile::max_time_s, 1.0, 86400.0)},
@@ -108,6 +109,7 @@ std::optional<Profile> named_profile(const std::string& name) {
     p.decision_distance_m = 0.05F;
     p.action_limiters = false;
     p.incremental_planner = false;
+    p.max_closer_looks = 0;
     return p;
   }
   if (name == "m2") {
@@ -115,6 +117,7 @@ std::optional<Profile> named_profile(const std::string& name) {
     p.decision_distance_m = 0.225F;
     p.action_limiters = true;
     p.incremental_planner = false;
+    p.max_closer_looks = 0;
     return p;
   }
   return std::nullopt;

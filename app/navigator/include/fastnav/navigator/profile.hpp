@@ -70,6 +70,9 @@ struct Profile {
   float recovery_rotate_deg = 360.0F;  ///< a full turn in place to look around
   float clear_radius_m = 1.0F;         ///< occupancy cleared around the robot before re-sensing
   int max_recoveries = 6;              ///< without progress in between: then "unreachable"
+  /// When only sensed obstacles close the known map's way: forget them there and go closer
+  /// to look again, at most this many times before "unreachable".
+  int max_closer_looks = 3;
   float progress_timeout_s = 15.0F;    ///< no progress toward the goal for this long: recover
   float progress_m = 0.2F;             ///< what counts as progress
   // --- run ---
