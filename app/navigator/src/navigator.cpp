@@ -77,8 +77,6 @@ class NavigatorImpl {
   hal::RobotState state_{};
   core::CellSpan pending_{};
   std::vector<core::Vec2> path_m_;
-  std::uint64_t path_cost_units_ = 0;
-  bool have_state_ = false;
   hal::Micros first_stamp_ = -1, last_stamp_ = -1, last_plan_us_ = 0;
   Clock::time_point last_ok_poll_{};
   // progress and recovery
@@ -152,7 +150,6 @@ std::string NavigatorImpl::start(const NavigatorSetup& setup) {
   report_.state = NavState::plan;
   pending_ = maps_->pending.span();
   pending_.overflow = true;  // the first plan starts from scratch
-  have_state_ = false;
   first_stamp_ = last_stamp_ = -1;
   best_distance_ = 1e30F;
   recoveries_since_progress_ = 0;
