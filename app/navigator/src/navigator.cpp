@@ -42,6 +42,14 @@ double micros_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
 }
 
+/// `pose` in the frame of `origin` (both in the same frame): origin^-1 * pose.
+core::Pose2 relative_to(const core::Pose2& origin, const core::Pose2& pose) {
+  const core::Vec2 d = pose.position - origin.position;
+  const float c = std::cos(origin.heading), s = std::sin(origin.heading);
+  return core::Pose2{core::Vec2{c * d.x() + s * d.y(), -s * d.x() + c * d.y()},
+                     core::wrap_angle(pose.heading - origin.heading)};
+}
+
 enum class RecoveryStep : std::uint8_t { backup, rotate, done };
 enum class RecoveryKind : std::uint8_t { contact, no_progress, no_path };
 
@@ -78,6 +86,7 @@ class NavigatorImpl {
   core::CellSpan pending_{};
   std::vector<core::Vec2> path_m_;
   hal::Micros first_stamp_ = -1, last_stamp_ = -1, last_plan_us_ = 0;
+  core::Pose2 odometry_origin_{};  ///< the odometry when the run started (a robot's counters need not be 0)
   Clock::time_point last_ok_poll_{};
   // progress and recovery
   float best_distance_ = 1e30F;
@@ -506,7 +515,8 @@ NavState NavigatorImpl::step() {
   last_ok_poll_ = Clock::now();
   const auto t0 = Clock::now();
   const core::Pose2 previous = pose_;
-  pose_ = core::compose(setup_.start, state_.odometry);
+  if (first_stamp_ < 0) odometry_origin_ = state_.odometry;  // the robot stands at `start` now
+  pose_ = core::compose(setup_.start, relative_to(odometry_origin_, state_.odometry));
   if (first_stamp_ < 0) {
     first_stamp_ = state_.stamp_us;
     best_distance_at_ = state_.stamp_us;

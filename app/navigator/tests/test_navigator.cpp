@@ -163,3 +163,27 @@ TEST_CASE("navigator: bad set-ups are refused with a reason") {
   setup.start = {{-1.0F, 3.0F}, 0.0F};
   CHECK(navigator.start(setup).find("start") != std::string::npos);
 }
+
+TEST_CASE("navigator: odometry that does not start at zero (a robot driven before the run)") {
+  host_sim::World known = host_sim::World::room(8.0F, 6.0F), world = host_sim::World::room(8.0F, 6.0F);
+  host_sim::SimulatedBase base(world, {{1.5F, 2.0F}, 0.0F});
+  REQUIRE(base.connect(0) == hal::BaseStatus::ok);
+  hal::RobotState s{};
+  for (int i = 0; i < 30; ++i) {  // 3 s of driving and turning: the odometry moves off zero
+    (void)base.set_velocity(0.3F, 0.3F);
+    (void)base.poll(s, 0);
+  }
+  (void)base.stop();
+  for (int i = 0; i < 20; ++i) (void)base.poll(s, 0);
+  REQUIRE(s.odometry.position.norm() > 0.5F);
+  nav::Navigator navigator(base);
+  nav::NavigatorSetup setup;
+  const core::GridView view = known.view();
+  setup.known_map = &view;
+  setup.frame = known.frame();
+  setup.start = base.model().true_pose();  // where the operator says the robot stands
+  setup.goal = {6.5F, 3.0F};
+  REQUIRE(navigator.start(setup).empty());
+  CHECK(navigator.run() == NavState::arrived);
+  CHECK((base.model().true_pose().position - setup.goal).norm() < 0.15F);
+}
