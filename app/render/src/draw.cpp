@@ -57,7 +57,7 @@ void letter(Image& img, char ch, Pixel at, std::int32_t size, Rgb c) {
   const std::array<std::uint8_t, 7>& rows = ch == 'R' ? kR : kD;
   for (std::int32_t row = 0; row < 7; ++row)
     for (std::int32_t col = 0; col < 5; ++col)
-      if ((rows[static_cast<std::size_t>(row)] >> (4 - col)) & 1U)
+      if (((static_cast<unsigned>(rows[static_cast<std::size_t>(row)]) >> static_cast<unsigned>(4 - col)) & 1U) != 0U)
         for (std::int32_t y = 0; y < size; ++y)
           for (std::int32_t x = 0; x < size; ++x) img.set(at.x + col * size + x, at.y + row * size + y, c);
 }
