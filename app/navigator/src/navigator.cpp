@@ -107,6 +107,9 @@ class NavigatorImpl {
 
  private:
   void sense();
+  /// Folds occupancy changes into the costmap and keeps the cost changes for the next plan
+  /// (D* Lite repairs from them); returns them. O(changes * inflation area).
+  core::CellSpan fold(const core::CellSpan& occupancy_changes);
   void mark_contact();
   void plan(bool periodic);
   void follow();
@@ -123,6 +126,7 @@ class NavigatorImpl {
   void command(float v, float w) { (void)robot_.set_velocity(v, w); }
   void trace(const char* format, ...) __attribute__((format(printf, 2, 3)));
   std::size_t nearest_path_index() const;
+  std::size_t path_index_ = 0;  ///< nearest_path_index() for this cycle's pose (once per cycle)
 };
 
 void NavigatorImpl::trace(const char* format, ...) {
@@ -185,6 +189,15 @@ void NavigatorImpl::finish(NavState s, std::string reason) {
   ending_since_ = now();
 }
 
+core::CellSpan NavigatorImpl::fold(const core::CellSpan& occupancy_changes) {
+  core::CellSpan costs = maps_->cost_changes.span();
+  if (occupancy_changes.size == 0 && !occupancy_changes.overflow) return costs;
+  maps_->costmap.update(maps_->occupancy, occupancy_changes, costs);
+  for (std::uint32_t i = 0; i < costs.size; ++i) pending_.push(costs.data[i]);
+  if (costs.overflow) pending_.overflow = true;
+  return costs;
+}
+
 void NavigatorImpl::sense() {
   const Profile& p = setup_.profile;
   core::SonarParams sonar;
@@ -211,10 +224,7 @@ void NavigatorImpl::sense() {
     maps_->occupancy.set_model(model);
     maps_->occupancy.integrate(setup_.frame, sensor, reading, cone, occ);
   }
-  core::CellSpan costs = maps_->cost_changes.span();
-  if (occ.size > 0 || occ.overflow) maps_->costmap.update(maps_->occupancy, occ, costs);
-  for (std::uint32_t i = 0; i < costs.size; ++i) pending_.push(costs.data[i]);
-  if (costs.overflow) pending_.overflow = true;
+  const core::CellSpan costs = fold(occ);
   if (costs.size > 0 && (report_.state == NavState::follow) && (path_blocked() || changes_touch_path(costs)))
     report_.state = NavState::replan;
 }
@@ -234,15 +244,12 @@ void NavigatorImpl::mark_contact() {
       contacts_.push_back(c);
     }
   }
-  core::CellSpan costs = maps_->cost_changes.span();
-  maps_->costmap.update(maps_->occupancy, occ, costs);
-  for (std::uint32_t i = 0; i < costs.size; ++i) pending_.push(costs.data[i]);
-  if (costs.overflow) pending_.overflow = true;
+  (void)fold(occ);
 }
 
 bool NavigatorImpl::path_blocked() const {
   const core::GridView view = maps_->costmap.view();
-  const std::size_t from = nearest_path_index();
+  const std::size_t from = path_index_;
   for (std::uint32_t i = static_cast<std::uint32_t>(from) + 1; i < maps_->path.size; ++i) {
     const core::Cost c = view.at(maps_->path.cells[i]);
     if (c == core::cost::lethal || c == core::cost::inscribed) return true;
@@ -253,7 +260,7 @@ bool NavigatorImpl::path_blocked() const {
 bool NavigatorImpl::changes_touch_path(const core::CellSpan& changes) const {
   if (changes.overflow) return true;
   const float r_cells = setup_.profile.corridor_m / setup_.frame.resolution_m;
-  const std::size_t from = nearest_path_index();
+  const std::size_t from = path_index_;
   for (std::uint32_t k = 0; k < changes.size; ++k) {
     const core::CellXY c = changes.data[k];
     for (std::uint32_t i = static_cast<std::uint32_t>(from); i < maps_->path.size; ++i) {
@@ -281,7 +288,7 @@ std::size_t NavigatorImpl::nearest_path_index() const {
 std::uint64_t NavigatorImpl::remaining_cost() const {
   const core::GridView view = maps_->costmap.view();
   std::uint64_t units = 0;
-  for (std::uint32_t i = static_cast<std::uint32_t>(nearest_path_index()) + 1; i < maps_->path.size; ++i) {
+  for (std::uint32_t i = static_cast<std::uint32_t>(path_index_) + 1; i < maps_->path.size; ++i) {
     const core::CellXY a = maps_->path.cells[i - 1], b = maps_->path.cells[i];
     const std::uint32_t base = (a.x != b.x && a.y != b.y) ? core::step::diagonal : core::step::straight;
     const std::uint32_t e = core::step::enter_cost(base, view.at(b), core::cost::free_space);
@@ -349,6 +356,7 @@ void NavigatorImpl::plan(bool periodic) {
     return;
   }
   maps_->path.size = span.size;
+  path_index_ = 0;
   path_m_.clear();
   path_m_.push_back(pose_.position);
   for (std::uint32_t i = 1; i < span.size; ++i) path_m_.push_back(setup_.frame.center_of(maps_->path.cells[i]));
@@ -368,10 +376,7 @@ void NavigatorImpl::forget_around(const core::Vec2& centre, float radius_m) {
   maps_->occupancy.forget_disc(setup_.frame, centre, radius_m, occ);
   // What a bumper touched is no sonar's guess: it stays.
   for (const core::CellXY c : contacts_) maps_->occupancy.mark_occupied(c, occ);
-  core::CellSpan costs = maps_->cost_changes.span();
-  maps_->costmap.update(maps_->occupancy, occ, costs);
-  for (std::uint32_t i = 0; i < costs.size; ++i) pending_.push(costs.data[i]);
-  if (costs.overflow) pending_.overflow = true;
+  (void)fold(occ);
 }
 
 // No path in the sensed map. If the known map alone has one, only sensed obstacles block it,
@@ -527,6 +532,7 @@ NavState NavigatorImpl::step() {
   report_.time_s = static_cast<double>(last_stamp_ - first_stamp_) / 1e6;
   report_.trajectory.push_back(pose_.position);
   ++report_.cycles;
+  path_index_ = nearest_path_index();
   sense();
   if (ending_ != NavState::idle) {
     const bool still = std::fabs(state_.left_wheel_mps) < 0.005F && std::fabs(state_.right_wheel_mps) < 0.005F;
