@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "fastnav_test/failure_log.hpp"
 #include "fastnav_test/test_rng.hpp"
 #include "fastnav/core/dstar_lite.hpp"
 #include "fastnav/core/occupancy.hpp"
@@ -146,23 +147,6 @@ void change(CellXY c, Cost value, CellSpan& changed) {
   changed.push(c);
 }
 
-char cell_char(Cost c) noexcept {
-  if (c == cost::free_space) return '.';
-  if (c == cost::lethal) return '@';
-  if (c == cost::inscribed) return '#';
-  if (c == cost::unknown) return '?';
-  return static_cast<char>('a' + (c - 1) * 26 / cost::max_level);
-}
-
-std::string render_map() {
-  std::ostringstream s;
-  s << "map " << grid.width() << "x" << grid.height() << ":\n";
-  for (std::int32_t y = 0; y < grid.height(); ++y) {
-    for (std::int32_t x = 0; x < grid.width(); ++x) s << cell_char(grid.at({x, y}));
-    s << '\n';
-  }
-  return s.str();
-}
 
 std::string describe(std::uint64_t seed, int step, CellXY start, CellXY goal, const PlanOptions& o) {
   std::ostringstream s;
@@ -171,18 +155,7 @@ std::string describe(std::uint64_t seed, int step, CellXY start, CellXY goal, co
   return s.str();
 }
 
-// Failure collection: a real bug would otherwise print thousands of identical lines.
-struct Failures {
-  std::size_t count = 0;
-  std::vector<std::string> shown;
-  void add(const std::string& what, const std::string& query) {
-    if (count++ < 4) shown.push_back(what + "\n  " + query + "\n" + render_map());
-  }
-  void report() const {
-    for (const auto& m : shown) WARN(m);
-    CHECK(count == 0);
-  }
-};
+using Failures = fastnav::test::Failures<decltype(grid)>;
 
 /// Plans with both planners on the current grid and checks D* Lite against FastAStar.
 /// Returns D* Lite's result; its path is in dstar_buffer.
@@ -226,7 +199,7 @@ CellSpan overflowed_span() noexcept {
 }  // namespace
 
 TEST_CASE("dstar-lite: the first plan costs exactly FastAStar's optimum on random maps", "[dstar]") {
-  Failures fails;
+  Failures fails{grid};
   std::size_t found = 0, no_path = 0;
   for (std::uint64_t n = 0; n < 600; ++n) {
     const std::uint64_t seed = 0xD57A'0000ULL + n;
@@ -250,7 +223,7 @@ TEST_CASE("dstar-lite: the first plan costs exactly FastAStar's optimum on rando
 }
 
 TEST_CASE("dstar-lite: random replanning episodes stay exactly optimal after every change and move", "[dstar][property]") {
-  Failures fails;
+  Failures fails{grid};
   std::size_t repairs = 0, repaired_found = 0, repaired_no_path = 0, moves = 0, steps_total = 0;
   for (std::uint64_t n = 0; n < 1000; ++n) {
     const std::uint64_t seed = 0xE915'0000ULL + n;
@@ -332,7 +305,7 @@ TEST_CASE("dstar-lite: a repair after moving along the path is exact on 4- and 8
                                 "..........",
                             });
   for (const Connectivity conn : {Connectivity::eight, Connectivity::four}) {
-    Failures fails;
+    Failures fails{grid};
     PlanOptions o;
     o.connectivity = conn;
     o.unknown_as = cost::free_space;
@@ -361,7 +334,7 @@ TEST_CASE("dstar-lite: a repair after moving along the path is exact on 4- and 8
 TEST_CASE("dstar-lite: a new goal, new options, another map size or an overflowed span start over", "[dstar]") {
   REQUIRE(grid.resize(30, 20) == GridStatus::ok);
   PlanOptions o;
-  Failures fails;
+  Failures fails{grid};
   PathSpan dpath;
   CellSpan none = change_list.span();
   dstar.reset();
@@ -449,7 +422,7 @@ TEST_CASE("dstar-lite: an exhausted budget keeps the search, and the next call f
   for (std::int32_t y = 0; y < 40; ++y) grid.set({24, y}, cost::lethal);
   PlanOptions o;
   o.max_expansions = 50;
-  Failures fails;
+  Failures fails{grid};
   PathSpan path = dstar_buffer.span();
   dstar.reset();
   const PlanResult partial = dstar.replan(grid.view(), {2, 2}, {45, 2}, change_list.span(), o, path);

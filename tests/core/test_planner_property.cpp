@@ -26,6 +26,7 @@
 #include <utility>
 #include <vector>
 
+#include "fastnav_test/failure_log.hpp"
 #include "fastnav_test/test_rng.hpp"
 #include "fastnav/core/planner.hpp"
 
@@ -166,40 +167,11 @@ MapInfo make_random_map(std::uint64_t seed) {
   return info;
 }
 
-char cell_char(Cost c) noexcept {
-  if (c == cost::free_space) return '.';
-  if (c == cost::lethal) return '@';
-  if (c == cost::inscribed) return '#';
-  if (c == cost::unknown) return '?';
-  return static_cast<char>('a' + (c - 1) * 26 / cost::max_level);  // level 1..252 -> a..z
-}
-
-std::string render_map() {
-  std::ostringstream s;
-  s << "map " << grid.width() << "x" << grid.height()
-    << " ('.' free, '@' lethal, '#' inscribed, '?' unknown, a..z level 1..252):\n";
-  for (std::int32_t y = 0; y < grid.height(); ++y) {
-    for (std::int32_t x = 0; x < grid.width(); ++x) s << cell_char(grid.at({x, y}));
-    s << '\n';
-  }
-  return s.str();
-}
 
 const char* name(Connectivity c) noexcept { return c == Connectivity::four ? "4" : "8"; }
 
 // ---------------------------------------------------------------------------------------------
-// Failure collection: a real bug would otherwise print thousands of identical lines.
-struct Failures {
-  std::size_t count = 0;
-  std::vector<std::string> shown;
-  void add(const std::string& what, const std::string& query) {
-    if (count++ < 4) shown.push_back(what + "\n  " + query + "\n" + render_map());
-  }
-  void report() const {
-    for (const auto& m : shown) WARN(m);
-    CHECK(count == 0);
-  }
-};
+using Failures = fastnav::test::Failures<decltype(grid)>;
 
 std::string describe(const MapInfo& m, CellXY start, CellXY goal, const PlanOptions& o) {
   std::ostringstream s;
@@ -327,7 +299,7 @@ std::string combo_name(std::size_t ci, std::size_t hi, std::size_t wi) {
 
 TEST_CASE("property: fast A* agrees with a plain Dijkstra on random maps", "[property]") {
   constexpr std::uint64_t kMaps = 2500;
-  Failures fails;
+  Failures fails{grid};
   Coverage cov;
   std::size_t blocked_queries = 0;
   for (std::uint64_t n = 0; n < kMaps; ++n) {
@@ -470,7 +442,7 @@ bool make_walled_map(std::uint64_t seed, WalledQuery& q) {
 
 TEST_CASE("property: walled-off goals are no_path for every heuristic and weight", "[property]") {
   constexpr std::size_t kMaps = 450;
-  Failures fails;
+  Failures fails{grid};
   Coverage cov;
   std::array<std::size_t, static_cast<std::size_t>(Wall::count)> per_wall{};
   std::size_t built = 0;
@@ -511,7 +483,7 @@ TEST_CASE("property: walled-off goals are no_path for every heuristic and weight
 }
 
 TEST_CASE("property: the expansion budget stops exactly at the budget", "[property]") {
-  Failures fails;
+  Failures fails{grid};
   std::size_t exhausted = 0;
   std::size_t completed = 0;
   for (std::uint64_t n = 0; n < 400; ++n) {
@@ -586,7 +558,7 @@ TEST_CASE("property: a planner re-used across search-id wraparounds answers like
   static FastAStar<kMax, kMax> fresh;
   static PathBuffer<kMaxCells> fresh_buffer;
   static PathBuffer<8> small_buffer;
-  Failures fails;
+  Failures fails{grid};
   std::size_t searches = 0;  // plan calls that reached the search (and took a search id)
   std::size_t found = 0;
   MapInfo m;
@@ -682,7 +654,7 @@ TEST_CASE("property: the search id wraps after 4095 searches without stale marke
   }
   const std::uint64_t optimal = dist[cell_index(goal)];
   PlanOptions o;  // octile, 8-connected, w = 1: exact
-  Failures fails;
+  Failures fails{grid};
   std::size_t big_searches = 0;
   for (std::uint32_t n = 1; n <= 3 * 4095 + 1; ++n) {
     PathSpan path = buffer.span();
