@@ -4,6 +4,12 @@ project(fastnav VERSION 0.1.0 LANGUAGES CXX)
 # One build for every target; options choose what is built, never #ifdefs in core or app.
 option(FASTNAV_BUILD_TESTS "Build the Catch2 test suites" ON)
 option(FASTNAV_BUILD_HOST "Build the host tools (app, linux_pc target)" ON)
+# Cross targets (toolchains/, scripts/cross-test): the onboard computer's controller and the
+# bare-metal image of the core. CPU flags come from cmake/cpu/<FASTNAV_CPU>.cmake, never from
+# a toolchain file.
+option(FASTNAV_BUILD_LINUX_ARM "Build targets/linux_arm: fastnav-arm, the controller for an Arm Linux onboard computer" OFF)
+option(FASTNAV_BUILD_CORTEX_M "Build targets/cortex_m: the bare-metal image of the static core (arm-none-eabi)" OFF)
+set(FASTNAV_CPU "" CACHE STRING "CPU flags of a cross build: cmake/cpu/<FASTNAV_CPU>.cmake, e.g. cortex-m4f")
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -17,6 +23,9 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(FastnavWarnings)
 include(FastnavSanitizers)
+if(FASTNAV_CPU)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/cpu/${FASTNAV_CPU}.cmake)
+endif()
 
 cmake_path(SET _fastnav_shared NORMALIZE "${CMAKE_CURRENT_SOURCE_DIR}/../shared")
 set(FASTNAV_SHARED_DIR "${_fastnav_shared}" CACHE PATH "The shared/ data folder (Moving AI maps, protocol recordings)")
@@ -42,6 +51,15 @@ if(FASTNAV_BUILD_HOST)
   add_subdirectory(app)
   add_subdirectory(targets/linux_pc)
   add_subdirectory(targets/robot_sim)
+endif()
+if(FASTNAV_BUILD_LINUX_ARM)
+  add_subdirectory(targets/linux_arm)
+endif()
+if(FASTNAV_BUILD_CORTEX_M)
+  enable_testing()  # the image's run on qemu-system-arm and its link proofs
+  add_subdirectory(targets/cortex_m)  # the image, with its scenario
+elseif(FASTNAV_BUILD_TESTS)
+  add_subdirectory(targets/cortex_m/scenario)  # the image's scenario here, checked against the original core types
 endif()
 if(FASTNAV_BUILD_TESTS)
   add_subdirectory(tests)

@@ -4,10 +4,12 @@
 #   navigator/  the navigation controller (sense, plan, follow, replan, recover)
 #   scenarios/  built-in and generated scenarios: known map, ground truth, start and goal
 #   render/     a run drawn as a PNG
+#   offline/    the paper's offline experiment: its test map, the weight sweep, a search's picture
 #   cli/    the `fastnav` command-line tool's commands
 add_subdirectory(maps)
 add_subdirectory(peers)
 add_subdirectory(navigator)
 add_subdirectory(scenarios)
 add_subdirectory(render)
+add_subdirectory(offline)
 add_subdirectory(cli)

@@ -7,3 +7,4 @@ target_link_libraries(fastnav_hal INTERFACE fastnav::core)
 
 add_subdirectory(pioneer)  # the Pioneer protocol (codec, SIP) and the client backend
 add_subdirectory(posix)    # serial (termios), TCP, pty, monotonic clock
+add_subdirectory(bridge)   # the host bridge: ISO-TP over CAN, the relay, telemetry

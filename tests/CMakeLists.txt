@@ -2,7 +2,9 @@
 # tests live beside their modules; the core's live here, so that core/ holds only code that
 # obeys the core's rules.)
 add_subdirectory(core)
-add_subdirectory(core_rules)
+if(NOT CMAKE_CROSSCOMPILING)  # a check of the source text: the host build's, once
+  add_subdirectory(core_rules)
+endif()
 if(FASTNAV_BUILD_HOST)
   add_subdirectory(cli)
   add_subdirectory(integration)

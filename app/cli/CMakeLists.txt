@@ -14,10 +14,14 @@ add_library(fastnav_cli STATIC
   src/cmd_replan_bench.cpp
   src/cmd_sim.cpp
   src/cmd_run.cpp
-  src/sim_run.cpp)
+  src/sim_run.cpp
+  src/map_input.cpp
+  src/cmd_plan.cpp
+  src/cmd_sweep.cpp
+  src/cmd_bridge.cpp)
 add_library(fastnav::cli ALIAS fastnav_cli)
 target_include_directories(fastnav_cli PUBLIC include PRIVATE src)
 target_compile_definitions(fastnav_cli PRIVATE FASTNAV_DEFAULT_DATA_DIR="${FASTNAV_SHARED_DIR}/movingai")
 target_link_libraries(fastnav_cli
   PUBLIC fastnav::core fastnav::hal
-  PRIVATE fastnav::maps fastnav::peers fastnav::navigator fastnav::scenarios fastnav::render CLI11::CLI11 nlohmann_json::nlohmann_json fastnav_warnings)
+  PRIVATE fastnav::maps fastnav::peers fastnav::navigator fastnav::scenarios fastnav::render fastnav::offline CLI11::CLI11 nlohmann_json::nlohmann_json fastnav_warnings)

@@ -1,4 +1,5 @@
-# Map and scenario loaders (Moving AI grid benchmarks).
+# Map and scenario loaders: Moving AI grids and scenarios, ROS map_server maps (YAML + PGM/PNG),
+# plain images, ARIA/MobileSim .map files; writers for ROS maps, PNG pictures and Moving AI.
 option(FASTNAV_FUZZ "Build the fuzz targets with libFuzzer, ASan and UBSan (clang only)" OFF)
 
 set(_fastnav_libfuzzer OFF)
@@ -10,51 +11,59 @@ if(FASTNAV_FUZZ)
   endif()
 endif()
 
+find_package(yaml-cpp REQUIRED)  # libyaml-cpp-dev
+find_package(PNG REQUIRED)       # libpng-dev
+# libnetpbm-dev ships no CMake package: an imported target from its header and library.
+find_path(FASTNAV_NETPBM_INCLUDE_DIR netpbm/pnm.h)
+find_library(FASTNAV_NETPBM_LIBRARY netpbm)
+if(NOT FASTNAV_NETPBM_INCLUDE_DIR OR NOT FASTNAV_NETPBM_LIBRARY)
+  message(FATAL_ERROR "libnetpbm not found: install libnetpbm-dev (scripts/deps)")
+endif()
+add_library(fastnav_netpbm INTERFACE)
+target_include_directories(fastnav_netpbm SYSTEM INTERFACE ${FASTNAV_NETPBM_INCLUDE_DIR})
+target_link_libraries(fastnav_netpbm INTERFACE ${FASTNAV_NETPBM_LIBRARY})
+
+# The readers, without the writers (which need render's PNG encoder): what the fuzz targets build.
+set(FASTNAV_MAPS_READER_SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/file_bytes.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/movingai.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/png_decode.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/netpbm_glue.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/pnm_decode.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/pixel_image.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/occupancy_image.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/ros_yaml.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/ros_map.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/aria_map.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/map_frame.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/load.cpp)
+
 add_library(fastnav_maps STATIC
-  src/movingai.cpp)
+  ${FASTNAV_MAPS_READER_SOURCES}
+  src/write_ros_map.cpp
+  src/write_image_map.cpp
+  src/write_movingai.cpp)
 add_library(fastnav::maps ALIAS fastnav_maps)
 target_include_directories(fastnav_maps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(fastnav_maps PUBLIC fastnav::core PRIVATE fastnav_warnings)
+target_link_libraries(fastnav_maps PUBLIC fastnav::core
+  PRIVATE fastnav::png yaml-cpp PNG::PNG fastnav_netpbm fastnav_warnings)
 
 if(FASTNAV_BUILD_TESTS)
   add_executable(maps_tests
     tests/test_movingai_parse.cpp
-    tests/test_movingai_shared.cpp)
-  target_link_libraries(maps_tests PRIVATE fastnav_test_main fastnav::maps fastnav::core fastnav_warnings)
+    tests/test_movingai_shared.cpp
+    tests/test_occupancy_image.cpp
+    tests/test_pixel_image.cpp
+    tests/test_ros_map.cpp
+    tests/test_aria_map.cpp
+    tests/test_supercover.cpp
+    tests/test_load_map.cpp
+    tests/test_map_writers.cpp
+    tests/test_round_trip.cpp)
+  target_include_directories(maps_tests PRIVATE tests src)
+  target_link_libraries(maps_tests PRIVATE fastnav_test_main fastnav::maps fastnav::core fastnav::png PNG::PNG fastnav_warnings)
   target_compile_definitions(maps_tests PRIVATE FASTNAV_SHARED_DIR="${FASTNAV_SHARED_DIR}")
   catch_discover_tests(maps_tests TEST_PREFIX "maps: ")
 endif()
 
-# Fuzz targets: sources in tests/fuzz/. Without libFuzzer a standalone driver runs the corpus
-# and deterministic mutations, so every normal build keeps the harness compiling and smoke-tested.
-set(_fastnav_fuzz_dir ${PROJECT_SOURCE_DIR}/tests/fuzz)
-if(FASTNAV_BUILD_TESTS OR FASTNAV_FUZZ)
-  if(_fastnav_libfuzzer)
-    # The loader's source is compiled into the target so that it, not only the harness, gets
-    # coverage and sanitizers; core is used for its headers only (no need to build its library).
-    add_executable(fuzz_movingai ${_fastnav_fuzz_dir}/fuzz_movingai.cpp src/movingai.cpp)
-    target_include_directories(fuzz_movingai PRIVATE
-      ${CMAKE_CURRENT_SOURCE_DIR}/include $<TARGET_PROPERTY:fastnav::core,INTERFACE_INCLUDE_DIRECTORIES>)
-    target_compile_options(fuzz_movingai PRIVATE
-      -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
-    target_link_options(fuzz_movingai PRIVATE -fsanitize=fuzzer,address,undefined)
-    target_link_libraries(fuzz_movingai PRIVATE fastnav_warnings)
-  else()
-    add_executable(fuzz_movingai ${_fastnav_fuzz_dir}/fuzz_movingai.cpp ${_fastnav_fuzz_dir}/standalone_driver.cpp)
-    target_link_libraries(fuzz_movingai PRIVATE fastnav::maps fastnav_warnings)
-  endif()
-endif()
-
-if(FASTNAV_BUILD_TESTS)
-  if(_fastnav_libfuzzer)
-    # libFuzzer writes new inputs into its first corpus directory: keep that one in the build tree.
-    set(_work ${CMAKE_CURRENT_BINARY_DIR}/fuzz-corpus/movingai)
-    file(MAKE_DIRECTORY ${_work})
-    add_test(NAME "fuzz: movingai smoke"
-      COMMAND fuzz_movingai -runs=20000 -seed=1 ${_work} ${_fastnav_fuzz_dir}/corpus/movingai)
-  else()
-    add_test(NAME "fuzz: movingai smoke"
-      COMMAND fuzz_movingai ${_fastnav_fuzz_dir}/corpus/movingai 20000 1)
-  endif()
-  set_tests_properties("fuzz: movingai smoke" PROPERTIES TIMEOUT 120)
-endif()
+include(cmake/fuzz_maps.cmake)  # tests/fuzz/fuzz_movingai.cpp, fuzz_ros_yaml.cpp, fuzz_map_image.cpp, fuzz_aria_map.cpp

@@ -1,5 +1,11 @@
 # A navigation run drawn as a PNG (libpng): maps, unknown obstacles, sensed cells, paths, trajectory.
 find_package(PNG REQUIRED)
+# The PNG encoder alone (libpng only), shared with the map writers in app/maps.
+add_library(fastnav_png STATIC src/png_pixels.cpp)
+add_library(fastnav::png ALIAS fastnav_png)
+target_include_directories(fastnav_png PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(fastnav_png PRIVATE PNG::PNG fastnav_warnings)
+
 add_library(fastnav_render STATIC
   src/image.cpp
   src/draw.cpp
@@ -7,7 +13,7 @@ add_library(fastnav_render STATIC
   src/png_file.cpp)
 add_library(fastnav::render ALIAS fastnav_render)
 target_include_directories(fastnav_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE src)
-target_link_libraries(fastnav_render PUBLIC fastnav::core fastnav::scenarios PRIVATE PNG::PNG fastnav_warnings)
+target_link_libraries(fastnav_render PUBLIC fastnav::core fastnav::scenarios PRIVATE fastnav::png PNG::PNG fastnav_warnings)
 
 if(FASTNAV_BUILD_TESTS)
   add_executable(render_tests tests/test_write_png.cpp)

@@ -28,7 +28,7 @@ inline CellBox cone_box(const GridFrame& frame, std::int32_t width, std::int32_t
     if (std::fabs(wrap_angle(axis - sensor.heading)) <= half_angle) grow(axis);
   }
   const CellXY c0 = frame.cell_of(lo), c1 = frame.cell_of(hi);
-  return {std::max(c0.x, 0), std::max(c0.y, 0), std::min(c1.x, width - 1), std::min(c1.y, height - 1)};
+  return {std::max(c0.x, std::int32_t{0}), std::max(c0.y, std::int32_t{0}), std::min(c1.x, width - 1), std::min(c1.y, height - 1)};
 }
 
 /// A pose, a frame and a range the models can work with (finite, positive).

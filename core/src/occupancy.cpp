@@ -83,8 +83,8 @@ std::uint32_t OccupancyGridBase::forget_disc(const GridFrame& frame, const Vec2&
   const Vec2 span{radius_m, radius_m};
   const CellXY lo = frame.cell_of(centre - span), hi = frame.cell_of(centre + span);
   std::uint32_t forgotten = 0;
-  for (std::int32_t y = std::max(lo.y, 0); y <= std::min(hi.y, height_ - 1); ++y) {
-    for (std::int32_t x = std::max(lo.x, 0); x <= std::min(hi.x, width_ - 1); ++x) {
+  for (std::int32_t y = std::max(lo.y, std::int32_t{0}); y <= std::min(hi.y, height_ - 1); ++y) {
+    for (std::int32_t x = std::max(lo.x, std::int32_t{0}); x <= std::min(hi.x, width_ - 1); ++x) {
       if ((frame.center_of({x, y}) - centre).norm() > radius_m) continue;
       LogOdds& cell = cells_[index({x, y})];
       if (cell == 0) continue;

@@ -93,6 +93,12 @@ std::uint16_t PlannerBase::next_search_id() noexcept {
   return ++search_id_;
 }
 
+bool PlannerBase::expanded_in_last_search(std::size_t padded_index) const noexcept {
+  if (padded_index >= capacity_) return false;
+  const std::uint16_t m = mark_[padded_index];
+  return (m >> 4) == search_id_ && (m & kClosedBit) != 0;
+}
+
 PlanResult PlannerBase::plan(const GridView& grid, CellXY start, CellXY goal, const PlanOptions& options,
                              PathSpan& path) noexcept {
   path.size = 0;

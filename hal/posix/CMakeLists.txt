@@ -9,6 +9,8 @@ add_library(fastnav_posix STATIC
   src/robot_address.cpp
   src/serial_port.cpp
   src/socket_setup.cpp
+  src/socketcan.cpp
+  src/udp_can_bus.cpp
   src/tcp_listener.cpp
   src/tcp_stream.cpp
   src/tty_raw.cpp)
@@ -22,7 +24,9 @@ if(FASTNAV_BUILD_TESTS)
     tests/test_pty_endpoint.cpp
     tests/test_robot_address.cpp
     tests/test_serial_port.cpp
-    tests/test_tcp.cpp)
+    tests/test_tcp.cpp
+    tests/test_socketcan_host.cpp
+    tests/test_udp_can_bus.cpp)
   target_link_libraries(posix_tests PRIVATE fastnav_test_main fastnav::posix fastnav_warnings)
   # Real devices: a hang must fail the test, not stall the suite.
   catch_discover_tests(posix_tests TEST_PREFIX "posix: " PROPERTIES TIMEOUT 60)

@@ -30,3 +30,17 @@ add_test(NAME "sim: the paper's Table 3, both modes, both obstacle sets arrive" 
 add_test(NAME "sim: a seed range: JSON per run and a summary, deterministic" COMMAND ${check_sim} seeds)
 add_test(NAME "sim: one run, profile overrides by --set and --config" COMMAND ${check_sim} single)
 add_test(NAME "sim: bad scenarios, seeds, parameters and files exit 2" COMMAND ${check_sim} bad-input)
+
+# fastnav plan and fastnav sweep (the paper's Tables 1 and 2): contracts and deterministic rows.
+set(check_plan_sweep ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_plan_sweep.py $<TARGET_FILE:fastnav>)
+set(cli_data ${CMAKE_CURRENT_SOURCE_DIR}/data)
+add_test(NAME "plan: found, with the optimum's cost, length and JSON keys" COMMAND ${check_plan_sweep} plan-found ${cli_data})
+add_test(NAME "plan: no path is an answer (exit 1)" COMMAND ${check_plan_sweep} plan-no-path ${cli_data})
+add_test(NAME "plan: bad maps, coordinates, starts and goals exit 2 with their status" COMMAND ${check_plan_sweep} plan-bad-input ${cli_data})
+add_test(NAME "plan: start and goal in map-frame metres" COMMAND ${check_plan_sweep} plan-metres ${cli_data})
+add_test(NAME "plan: the picture is a PNG of the right size with path, ends and expanded cells" COMMAND ${check_plan_sweep} plan-png ${cli_data})
+add_test(NAME "sweep: JSON keys, total_speedup, the five formulas, optimal rows" COMMAND ${check_plan_sweep} sweep-json)
+add_test(NAME "sweep: rows search identically run after run" COMMAND ${check_plan_sweep} sweep-deterministic)
+add_test(NAME "sweep: exact costs on a small map against its optimum" COMMAND ${check_plan_sweep} sweep-exact ${cli_data})
+add_test(NAME "sweep: CSV, Markdown and the default tables" COMMAND ${check_plan_sweep} sweep-formats)
+add_test(NAME "sweep: bad input exits 2, no path exits 1" COMMAND ${check_plan_sweep} sweep-bad-input ${cli_data})

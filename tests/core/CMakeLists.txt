@@ -3,12 +3,15 @@ add_executable(core_tests
   test_grid.cpp
   test_planner_reference.cpp
   test_planner_property.cpp
+  test_planner_expanded.cpp
   test_sonar.cpp
   test_occupancy.cpp
   test_costmap.cpp
   test_follower.cpp
   test_limiter.cpp
-  test_dstar_lite.cpp)
+  test_dstar_lite.cpp
+  test_compact_planner.cpp   # the microcontroller variants against the originals
+  test_compact_costmap.cpp)
 target_link_libraries(core_tests PRIVATE fastnav_test_main fastnav::core Catch2::Catch2 fastnav_warnings)
 catch_discover_tests(core_tests TEST_PREFIX "core: ")
 
@@ -17,6 +20,7 @@ catch_discover_tests(core_tests TEST_PREFIX "core: ")
 # the core library (whose objects are linked in here, so their allocator calls are wrapped too).
 add_executable(core_alloc_tests
   test_no_alloc.cpp
+  test_compact_no_alloc.cpp
   alloc_counter.cpp)
 target_link_libraries(core_alloc_tests PRIVATE fastnav_test_main fastnav::core Catch2::Catch2 fastnav_warnings)
 target_link_options(core_alloc_tests PRIVATE

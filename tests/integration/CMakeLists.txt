@@ -24,3 +24,34 @@ if(EXISTS ${FASTNAV_SHARED_DIR}/movingai/arena.map)
 endif()
 add_test(NAME "run: fastnav run drives fastnav-robot-sim round an unknown box over TCP" COMMAND ${check_probe} run-tcp)
 add_test(NAME "run: fastnav run drives fastnav-robot-sim round an unknown box over a pty" COMMAND ${check_probe} run-pty)
+
+# --- The host bridge (issue #7) ---------------------------------------------------------
+# On the host (no AF_CAN): a Pioneer session through two bridges over the UDP stand-in for
+# vcan, the in-process tunnel with PioneerBase, and the tools end to end.
+add_executable(bridge_integration_tests
+  test_bridge_link.cpp
+  support/emulator_server.cpp)
+target_include_directories(bridge_integration_tests PRIVATE support)
+target_link_libraries(bridge_integration_tests PRIVATE
+  fastnav_test_main fastnav::bridge fastnav::pioneer fastnav::host_sim fastnav::posix fastnav_warnings)
+catch_discover_tests(bridge_integration_tests TEST_PREFIX "integration: " PROPERTIES TIMEOUT 300)
+
+set(check_bridge ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_bridge.py
+    $<TARGET_FILE:fastnav> $<TARGET_FILE:fastnav-robot-sim>)
+add_test(NAME "bridge: probe --drive through tcp <-> udpcan <-> tcp-listen bridges, counters and telemetry" COMMAND ${check_bridge} tunnel)
+add_test(NAME "bridge: bad endpoints exit 2, a missing device or refused connection exits 1" COMMAND ${check_bridge} errors)
+add_test(NAME "bridge: SocketCAN on a kernel without AF_CAN is a clear error" COMMAND ${check_bridge} no-af-can)
+
+# On a real kernel: scripts/vm-can-test boots Debian's kernel under qemu with vcan and runs
+# this binary (not run on the host: it needs vcan) and the tunnelled session in the VM.
+find_package(nlohmann_json 3 REQUIRED)
+add_executable(socketcan_vm_tests test_socketcan_vm.cpp ${PROJECT_SOURCE_DIR}/hal/posix/tests/test_socketcan_host.cpp)
+target_link_libraries(socketcan_vm_tests PRIVATE
+  fastnav_test_main fastnav::bridge fastnav::posix nlohmann_json::nlohmann_json fastnav_warnings)
+if(NOT CMAKE_BUILD_TYPE MATCHES "[Ss]an$")  # sanitizer builds: too slow under an emulated CPU
+  add_test(NAME "vm: SocketCAN and the bridge on a real kernel (qemu, Debian's kernel, vcan)"
+    COMMAND ${CMAKE_COMMAND} -E env FASTNAV_VM_NO_BUILD=1
+            ${PROJECT_SOURCE_DIR}/scripts/vm-can-test ${CMAKE_BINARY_DIR})
+  set_tests_properties("vm: SocketCAN and the bridge on a real kernel (qemu, Debian's kernel, vcan)" PROPERTIES
+    LABELS vm TIMEOUT 900 RUN_SERIAL TRUE)
+endif()

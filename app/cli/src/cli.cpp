@@ -35,6 +35,16 @@ void add_heuristic_options(CLI::App& cmd, std::string& heuristic, double& weight
       ->check(number_in(0.0, 255.0, "a weight from 0 to 255"));
 }
 
+// "WxH" into two positive sizes; false when the text is anything else.
+bool parse_size(const std::string& text, int& width, int& height) {
+  char tail = 0;
+  int w = 0, h = 0;
+  if (std::sscanf(text.c_str(), "%dx%d%c", &w, &h, &tail) != 2 || w <= 0 || h <= 0) return false;
+  width = w;
+  height = h;
+  return true;
+}
+
 core::Heuristic heuristic_from(const std::string& name) {
   std::string lower = name;
   for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -179,8 +189,122 @@ int run(int argc, char** argv, const Platform& platform) {
     rc = run_command(run_args, platform);
   });
 
+  PlanArgs plan;
+  std::string plan_heuristic = "octile";
+  auto* pl = app.add_subcommand("plan", "plan one query with the fast A*: status, cost, length, expansions, time; --png draws the search");
+  pl->add_option("--map", plan.map, "map file: Moving AI .map, ROS map_server .yaml, PNG/PGM image (with --resolution), ARIA .map")->option_text("FILE");
+  pl->add_flag("--figure", plan.figure, "plan on the paper's test map (its Figure) instead of a file");
+  std::string plan_figure_size;
+  pl->add_option("--figure-size", plan_figure_size, "with --figure: its size in cells (default 200x160)")->option_text("WxH");
+  pl->add_option("--start", plan.start, "x,y in cells (x column, y row from the top-left), or metres with --metres")
+      ->option_text("X,Y");
+  pl->add_option("--goal", plan.goal, "x,y, as --start")->option_text("X,Y");
+  pl->add_flag("--metres", plan.metres, "--start and --goal are map-frame metres (x right, y up)");
+  pl->add_option("--resolution", plan.resolution_m, "metres per cell for maps that do not say (default: the format's)")
+      ->check(number_in(1e-6, 1e6, "a cell size from 1e-6 to 1e6 m"));
+  add_heuristic_options(*pl, plan_heuristic, plan.weight);
+  pl->add_option("--connectivity", plan.connectivity, "4 or 8 neighbours (default 8)")->check(CLI::IsMember({4, 8}));
+  pl->add_option("--png", plan.png, "draw the map (grey cost levels), the expanded cells and the path")->option_text("FILE");
+  pl->add_option("--scale", plan.scale, "pixels per cell in the picture (default: about 800 pixels on the long side)")
+      ->check(CLI::Range(1, 64));
+  pl->add_flag("--json", plan.json, "print one JSON object");
+  pl->callback([&] {
+    plan.heuristic = heuristic_from(plan_heuristic);
+    if (!plan_figure_size.empty() && !parse_size(plan_figure_size, plan.figure_width, plan.figure_height)) {
+      std::fprintf(stderr, "fastnav plan: --figure-size expects WxH, got '%s'\n", plan_figure_size.c_str());
+      rc = 2;
+      return;
+    }
+    rc = plan_command(plan);
+  });
+
+  SweepArgs sweep;
+  std::vector<std::string> sweep_formulas;
+  std::string sweep_figure_size;
+  auto* sw = app.add_subcommand("sweep", "the paper's Tables 1 and 2: each formula's weight raised while the time falls, textbook vs fast A*");
+  sw->add_option("--map", sweep.map, "map file, any format plan reads (default: the paper's test map, built in)")->option_text("FILE");
+  sw->add_option("--start", sweep.start, "x,y in cells, or metres with --metres (required with --map)")->option_text("X,Y");
+  sw->add_option("--goal", sweep.goal, "x,y, as --start (required with --map)")->option_text("X,Y");
+  sw->add_flag("--metres", sweep.metres, "--start and --goal are map-frame metres (x right, y up)");
+  sw->add_option("--resolution", sweep.resolution_m, "metres per cell for maps that do not say")
+      ->check(number_in(1e-6, 1e6, "a cell size from 1e-6 to 1e6 m"));
+  sw->add_option("--figure-size", sweep_figure_size, "size of the built-in map in cells (default 200x160)")->option_text("WxH");
+  sw->add_option("--connectivity", sweep.connectivity, "4 or 8 neighbours (default 8: the paper's Diagonals)")
+      ->check(CLI::IsMember({4, 8}));
+  {
+    std::vector<std::string> names;
+    for (const auto& [name, h] : heuristic_names()) names.push_back(name);
+    sw->add_option("--formulas", sweep_formulas, "formulas to sweep, comma-separated (default: all five, the paper's order)")
+        ->delimiter(',')
+        ->check(CLI::IsMember(names, CLI::ignore_case))
+        ->option_text("NAME,...");
+  }
+  sw->add_option("--weights", sweep.weights, "run exactly these weights, comma-separated, without the stop rule")
+      ->delimiter(',')
+      ->check(number_in(0.0, 255.0, "a weight from 0 to 255"))
+      ->option_text("W,...");
+  sw->add_option("--step", sweep.weight_step, "weight step (default 1, the paper's)")
+      ->check(number_in(1e-3, 255.0, "a step from 0.001 to 255"));
+  sw->add_option("--max-weight", sweep.max_weight, "highest weight of a formula's sweep (default 12)")
+      ->check(number_in(0.0, 255.0, "a weight from 0 to 255"));
+  sw->add_option("--repeats", sweep.repeats, "runs per row at least (default 5)")
+      ->check(number_in(1.0, 1e6, "a count from 1 to 1e6"));
+  sw->add_option("--row-min-ms", sweep.min_row_ms, "and at least this long per row (default 20)")
+      ->check(number_in(0.0, 1e7, "milliseconds from 0 to 1e7"));
+  sw->add_option("--row-max-ms", sweep.max_row_ms, "stop repeating a row after this long (default 500)")
+      ->check(number_in(0.0, 1e7, "milliseconds from 0 to 1e7"));
+  sw->add_option("--tolerance", sweep.tolerance, "relative difference of two times that counts as level (default 0.03)")
+      ->check(number_in(0.0, 0.99, "a fraction from 0 to 0.99"));
+  sw->add_option("--textbook-max-expansions", sweep.textbook_max_expansions,
+                 "the textbook A* gives up after this many expansions (its time then a lower bound, '>='); 0 never")
+      ->check(number_in(0.0, 4e9, "a count from 0 to 4e9"));
+  sw->add_flag("--no-textbook", sweep.no_textbook, "sweep the fast A* only");
+  auto* csv = sw->add_flag("--csv", sweep.csv, "print the rows as CSV");
+  auto* md = sw->add_flag("--markdown", sweep.markdown, "print the tables as Markdown");
+  auto* js = sw->add_flag("--json", sweep.json, "print one JSON object");
+  csv->excludes(md)->excludes(js);
+  md->excludes(js);
+  sw->add_flag("--no-progress", sweep.no_progress, "no progress bar (it is drawn on stderr only when that is a terminal)");
+  sw->callback([&] {
+    for (const std::string& name : sweep_formulas) sweep.formulas.push_back(heuristic_from(name));
+    if (!sweep_figure_size.empty() && !parse_size(sweep_figure_size, sweep.figure_width, sweep.figure_height)) {
+      std::fprintf(stderr, "fastnav sweep: --figure-size expects WxH, got '%s'\n", sweep_figure_size.c_str());
+      rc = 2;
+      return;
+    }
+    rc = sweep_command(sweep);
+  });
+
+  BridgeArgs bridge;
+  auto* br = app.add_subcommand("bridge", "relay the robot link between two endpoints (serial, TCP, pty, CAN via ISO-TP) with counters and telemetry");
+  const std::string endpoint_forms =
+      "serial:DEVICE[@BAUD], tcp:HOST:PORT (reconnects), tcp-listen:HOST:PORT, pty:LINK, "
+      "can:IFACE[:TXID:RXID] (0x600:0x601), udpcan:LOCAL:PEER[:TXID:RXID]";
+  br->add_option("--a", bridge.a, "endpoint A: " + endpoint_forms)->required()->option_text("ENDPOINT");
+  br->add_option("--b", bridge.b, "endpoint B, the same forms")->required()->option_text("ENDPOINT");
+  br->add_option("--telemetry", bridge.telemetry,
+                 "publish telemetry (pose, state, goal): can:IFACE[:ID] (0x6F0), udpcan:LOCAL:PEER[:ID] or tcp-listen:HOST:PORT")
+      ->option_text("ENDPOINT");
+  br->add_option("--telemetry-hz", bridge.telemetry_hz, "telemetry records per second (default 10)")
+      ->check(number_in(0.1, 1000.0, "a rate from 0.1 to 1000 Hz"));
+  br->add_option("--interval", bridge.interval_s, "print the counters every S seconds (default: only at exit)")
+      ->check(number_in(0.0, 86400.0, "a number of seconds from 0 to 86400"));
+  br->add_option("--seconds", bridge.seconds, "stop after S seconds (default: at SIGINT or SIGTERM)")
+      ->check(number_in(0.0, 1e7, "a number of seconds from 0 to 1e7"));
+  br->add_flag("--json", bridge.json, "print the counters as JSON, one object per line");
+  br->callback([&] { rc = bridge_command(bridge, platform); });
+
+  TelemetryArgs telemetry;
+  auto* te = app.add_subcommand("telemetry", "read the telemetry a bridge publishes: pose, robot flags, navigator state, goal");
+  te->add_option("--from", telemetry.from, "can:IFACE[:ID], udpcan:LOCAL:PEER[:ID] or tcp:HOST:PORT")->required()->option_text("ENDPOINT");
+  te->add_option("--count", telemetry.count, "stop after N records")->check(number_in(0.0, 1e12, "a count"));
+  te->add_option("--seconds", telemetry.seconds, "stop after S seconds (exit 1 if nothing came)")
+      ->check(number_in(0.0, 1e7, "a number of seconds from 0 to 1e7"));
+  te->add_flag("--json", telemetry.json, "one JSON object per record");
+  te->callback([&] { rc = telemetry_command(telemetry, platform); });
+
   if (argc > 1 && argv[1][0] != '-' && app.get_subcommands([&](CLI::App* c) { return c->check_name(argv[1]); }).empty()) {
-    std::fprintf(stderr, "fastnav: unknown command '%s' (commands: sim, scen, bench, demo, occupancy-eval, probe, replan-bench; see --help)\n", argv[1]);
+    std::fprintf(stderr, "fastnav: unknown command '%s' (commands: sim, scen, bench, demo, plan, sweep, occupancy-eval, probe, replan-bench, run, bridge, telemetry; see --help)\n", argv[1]);
     return 2;
   }
 

@@ -85,4 +85,59 @@ struct RunArgs {
 };
 int run_command(const RunArgs& args, const Platform& platform);
 
+struct PlanArgs {
+  std::string map;             ///< a map file (any format maps::load_map reads); empty with `figure`
+  bool figure = false;         ///< the paper's figure map (offline::figure_map) instead of a file
+  int figure_width = 0, figure_height = 0;  ///< the figure map's size; 0: offline::FigureMapSpec's
+  std::string start, goal;     ///< "x,y": cells, or map-frame metres with `metres`; the figure's own if empty
+  bool metres = false;
+  double resolution_m = 0.0;   ///< metres per cell for formats without one (0: the format's default)
+  core::Heuristic heuristic = core::Heuristic::octile;
+  double weight = 1.0;
+  int connectivity = 8;
+  std::string png;             ///< draw the map, the expanded cells and the path here
+  int scale = 0;               ///< pixels per cell in the picture (0: offline::default_scale)
+  bool json = false;
+};
+int plan_command(const PlanArgs& args);
+
+struct SweepArgs {
+  std::string map;             ///< a map file; empty: the paper's figure map
+  std::string start, goal;     ///< required with `map`; the figure's own by default
+  bool metres = false;
+  double resolution_m = 0.0;
+  int figure_width = 0, figure_height = 0;  ///< the built-in map's size; 0: offline::FigureMapSpec's
+  int connectivity = 8;
+  std::vector<core::Heuristic> formulas;  ///< empty: the paper's five
+  std::vector<double> weights;            ///< fixed weights, no stop rule; empty: the protocol
+  double weight_step = 1.0;
+  double max_weight = 12.0;
+  std::size_t repeats = 5;
+  double min_row_ms = 20.0, max_row_ms = 500.0;
+  double tolerance = 0.03;
+  std::uint64_t textbook_max_expansions = 0;
+  bool no_textbook = false;
+  bool csv = false, markdown = false, json = false;
+  bool no_progress = false;
+};
+int sweep_command(const SweepArgs& args);
+
+struct BridgeArgs {
+  std::string a, b;          ///< link endpoints
+  std::string telemetry;     ///< telemetry endpoint, or empty
+  double telemetry_hz = 10.0;
+  double interval_s = 0.0;   ///< print the counters this often (0: only at exit)
+  double seconds = 0.0;      ///< stop after this long (0: at SIGINT/SIGTERM)
+  bool json = false;
+};
+int bridge_command(const BridgeArgs& args, const Platform& platform);
+
+struct TelemetryArgs {
+  std::string from;          ///< can:IFACE[:ID], udpcan:LOCAL:PEER[:ID] or tcp:HOST:PORT
+  std::uint64_t count = 0;   ///< stop after this many records (0: no limit)
+  double seconds = 0.0;      ///< stop after this long (0: no limit)
+  bool json = false;
+};
+int telemetry_command(const TelemetryArgs& args, const Platform& platform);
+
 }  // namespace fastnav::cli

@@ -1,25 +1,11 @@
-// The PNG writer, on libpng's simplified API: no setjmp/longjmp error handling to get wrong,
-// and libpng removes a file it failed to finish.
-#include <png.h>
-
+// Run pictures as PNG files, through the shared encoder (png_pixels.cpp).
+#include "fastnav/render/png_pixels.hpp"
 #include "fastnav/render/run_picture.hpp"
 
 namespace fastnav::render {
 
 std::string write_png(const std::string& path, const Image& image) {
-  if (image.width() <= 0 || image.height() <= 0) return "cannot write " + path + ": the image is empty";
-  png_image png{};
-  png.version = PNG_IMAGE_VERSION;
-  png.width = static_cast<png_uint_32>(image.width());
-  png.height = static_cast<png_uint_32>(image.height());
-  png.format = PNG_FORMAT_RGB;
-  const png_int_32 stride = 3 * image.width();
-  if (png_image_write_to_file(&png, path.c_str(), 0, image.bytes().data(), stride, nullptr) == 0) {
-    std::string why = png.message[0] != '\0' ? png.message : "libpng failed";
-    png_image_free(&png);
-    return "cannot write " + path + ": " + why;
-  }
-  return {};
+  return write_png_pixels(path, image.width(), image.height(), PngPixels::rgb, image.bytes());
 }
 
 std::string write_png(const std::string& path, const RunPicture& picture) {

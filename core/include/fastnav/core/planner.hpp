@@ -92,6 +92,15 @@ class PlannerBase {
   std::size_t capacity_cells() const noexcept { return capacity_; }
   /// Cells that may be open at once (the heap's slots; one more fits in the front slot).
   std::size_t open_capacity() const noexcept { return open_capacity_; }
+  /// True when the cell at `padded_index` (GridView::index of the grid last planned on) was
+  /// expanded by the last search and is closed: what a picture of the search draws. The last
+  /// search is the latest plan() call that got past its argument checks (every status but
+  /// bad_options, map_too_large, start/goal outside or blocked; a call refused there leaves
+  /// the previous search's answer). A closed cell reopened later (w > 1 or an inconsistent
+  /// heuristic) and still open when the search stopped reads false, so the count of true cells
+  /// is at most PlanResult::expansions, and equal when nothing was reopened.
+  /// False for any index outside the planner's capacity. O(1), reads the marker array only.
+  bool expanded_in_last_search(std::size_t padded_index) const noexcept;
   /// Bytes per padded cell: g (4), marker (2), heap slot of the cell (4).
   static constexpr std::size_t bytes_per_cell = sizeof(std::uint32_t) + sizeof(std::uint16_t) + sizeof(std::uint32_t);
   /// Bytes per open-list slot: key (8), cell (4).

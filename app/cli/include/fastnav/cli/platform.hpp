@@ -8,6 +8,7 @@
 
 #include "fastnav/core/geometry.hpp"
 #include "fastnav/core/grid.hpp"
+#include "fastnav/hal/io_result.hpp"
 #include "fastnav/hal/robot_base.hpp"
 #include "fastnav/hal/time.hpp"
 
@@ -32,6 +33,70 @@ class SimulatedRobot {
   virtual std::uint64_t contact_steps() const = 0;
 };
 
+/// `fastnav bridge`: the counters of one direction of the relay.
+struct BridgeDirection {
+  std::uint64_t bytes = 0, chunks = 0, drops = 0, errors = 0;
+};
+/// `fastnav bridge`: one endpoint; the link counters are those of a CAN endpoint (ISO-TP
+/// frames and messages, messages dropped, bus errors, error frames), zero for a stream.
+struct BridgeEndpointStatus {
+  std::string address;
+  bool up = false;
+  std::uint64_t opens = 0, closes = 0, open_failures = 0;
+  std::uint64_t frames_in = 0, frames_out = 0, messages_in = 0, messages_out = 0;
+  std::uint64_t dropped_messages = 0, duplicates = 0, link_errors = 0, error_frames = 0;
+  std::string last_error;
+};
+struct BridgeStatus {
+  BridgeDirection a_to_b, b_to_a;
+  BridgeEndpointStatus a, b;
+  std::uint64_t telemetry_records = 0, telemetry_errors = 0, sips_seen = 0;
+  bool running = false;
+  std::string failure;  ///< why the bridge stopped by itself (an endpoint that may not reconnect)
+};
+/// A running bridge (the relay and its telemetry), built by the composition root.
+class BridgeSession {
+ public:
+  virtual ~BridgeSession() = default;
+  virtual BridgeStatus status() const = 0;
+  /// Stops the relay and closes every endpoint; returns within about 0.2 s.
+  virtual void stop() = 0;
+};
+struct BridgeRequest {
+  std::string a, b;       ///< link endpoints (see `fastnav bridge --help`)
+  std::string telemetry;  ///< empty: no telemetry
+  double telemetry_hz = 10.0;
+};
+struct OpenedBridge {
+  std::unique_ptr<BridgeSession> session;  ///< null on error
+  std::string error;
+  bool bad_address = false;
+};
+
+/// `fastnav telemetry`: one record, decoded.
+struct TelemetrySample {
+  unsigned sequence = 0;
+  double x_m = 0, y_m = 0, heading_rad = 0, v_mps = 0, w_radps = 0, battery_v = 0;
+  bool motors = false, emergency_stop = false, left_stall = false, right_stall = false, moving = false,
+       link_up = false, bumped = false;
+  double sip_age_s = -1;        ///< age of the robot state it carries (-1: none)
+  std::string state;            ///< the navigator's state, "unknown" if the producer did not know it
+  bool has_goal = false;
+  double goal_x_m = 0, goal_y_m = 0;
+};
+class TelemetrySource {
+ public:
+  virtual ~TelemetrySource() = default;
+  /// The next record, waiting at most `timeout_us`: ok, timeout, or closed/error (see error()).
+  virtual hal::IoStatus read(TelemetrySample& sample, hal::Micros timeout_us) = 0;
+  virtual std::string error() const = 0;
+};
+struct OpenedTelemetry {
+  std::unique_ptr<TelemetrySource> source;
+  std::string error;
+  bool bad_address = false;
+};
+
 struct Platform {
   const hal::Clock* clock = nullptr;
   /// Opens `address` ("tcp:HOST:PORT", "serial:DEVICE[@BAUD]", ...); does not connect yet.
@@ -43,6 +108,10 @@ struct Platform {
       open_simulator;
   /// Sleeps on the platform's clock (the tool's loops pace themselves with it).
   std::function<void(hal::Micros)> sleep;
+  /// Starts a bridge between two link endpoints (`fastnav bridge`). Null if unavailable.
+  std::function<OpenedBridge(const BridgeRequest& request)> open_bridge;
+  /// Opens a telemetry reader on `address` (`fastnav telemetry`). Null if unavailable.
+  std::function<OpenedTelemetry(const std::string& address)> open_telemetry;
 };
 
 }  // namespace fastnav::cli

@@ -1,0 +1,77 @@
+#include "map_input.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+
+namespace fastnav::cli {
+namespace {
+
+template <class T>
+bool parse_number(std::string_view s, T& v) {
+  const char* end = s.data() + s.size();
+  const auto [p, ec] = std::from_chars(s.data(), end, v);
+  return ec == std::errc{} && p == end;
+}
+
+std::string copy_into_grid(MapInput& out) {
+  const maps::GridMap& g = out.map.grid;
+  if (g.width > kMaxMapSide || g.height > kMaxMapSide)
+    return out.name + ": " + std::to_string(g.width) + "x" + std::to_string(g.height) + " is larger than this build's " +
+           std::to_string(kMaxMapSide) + "x" + std::to_string(kMaxMapSide);
+  if (maps::copy_to_grid(g, *out.grid) != core::GridStatus::ok) return out.name + ": cannot copy into the grid";
+  return {};
+}
+
+}  // namespace
+
+std::string load_map_file(const std::string& path, double resolution_m, MapInput& out) {
+  maps::LoadOptions options;
+  options.resolution_m = resolution_m;
+  auto loaded = maps::load_map(path, options);
+  if (!loaded) return loaded.error;
+  out.map = std::move(*loaded.value);
+  out.name = path;
+  out.figure = false;
+  return copy_into_grid(out);
+}
+
+std::string build_figure_map(const offline::FigureMapSpec& spec, MapInput& out) {
+  if (std::string err = offline::check(spec); !err.empty()) return err;
+  offline::FigureMap fm = offline::figure_map(spec);
+  out.map = std::move(fm.map);
+  out.name = "figure";
+  out.figure = true;
+  out.figure_start = fm.start;
+  out.figure_goal = fm.goal;
+  return copy_into_grid(out);
+}
+
+std::optional<core::CellXY> parse_point(const std::string& text, bool metres, const MapInput& in, std::string& error) {
+  const auto comma = text.find(',');
+  if (comma == std::string::npos) {
+    error = "expects x,y, got '" + text + "'";
+    return std::nullopt;
+  }
+  const std::string_view sv(text), xs = sv.substr(0, comma), ys = sv.substr(comma + 1);
+  if (!metres) {
+    core::CellXY c;
+    if (parse_number(xs, c.x) && parse_number(ys, c.y)) return c;
+    error = "expects x,y in whole cells (or metres with --metres), got '" + text + "'";
+    return std::nullopt;
+  }
+  maps::PointM p;
+  if (!parse_number(xs, p.x) || !parse_number(ys, p.y) || !std::isfinite(p.x) || !std::isfinite(p.y)) {
+    error = "expects x,y in metres, got '" + text + "'";
+    return std::nullopt;
+  }
+  return maps::cell_at_m(in.map.frame, in.map.grid.height, p);
+}
+
+std::string to_string(core::CellXY c) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "(%d,%d)", c.x, c.y);
+  return buf;
+}
+
+}  // namespace fastnav::cli

@@ -1,0 +1,151 @@
+#pragma once
+// The fast A*'s open list (open_list.hpp) with the index type as a parameter: an indexed 4-ary
+// min-heap with decrease-key plus a one-entry front slot, keys (f << 32) | ~g. The same
+// operations in the same order as detail::OpenList, so a planner over BasicOpenList<uint16_t>
+// pops the same cells as FastAStar does; only the per-cell slot index and the heap's cell
+// entries are narrower (2 bytes instead of 4), for maps of fewer than 65,536 padded cells.
+// Storage is the caller's; allocates nothing.
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <type_traits>
+
+namespace fastnav::core::detail {
+
+template <class Index>
+class BasicOpenList {
+  static_assert(std::is_unsigned_v<Index>, "cell and slot indices are unsigned");
+
+ public:
+  static constexpr std::size_t arity = 4;
+  static constexpr Index in_front = std::numeric_limits<Index>::max();  // pos_ value of the front slot's cell
+
+  /// keys and cells: `capacity` heap slots (capacity < in_front); pos: one per cell.
+  BasicOpenList(std::uint64_t* keys, Index* cells, Index* pos, std::size_t capacity) noexcept
+      : keys_(keys), cells_(cells), pos_(pos), capacity_(capacity) {}
+
+  bool empty() const noexcept { return !has_front_ && size_ == 0; }
+  bool full() const noexcept { return size_ == capacity_; }
+
+  /// Adds a cell that is not in the list. O(log n).
+  [[gnu::always_inline]] inline void push(std::uint64_t key, Index cell) noexcept {
+    if (has_front_) {
+      if (key < front_key_) {
+        sift_up(size_++, front_key_, front_cell_);
+        set_front(key, cell);
+      } else {
+        sift_up(size_++, key, cell);
+      }
+    } else if (size_ == 0 || key <= keys_[0]) {
+      set_front(key, cell);
+    } else {
+      sift_up(size_++, key, cell);
+    }
+  }
+
+  /// Lowers the key of a cell that is in the list. O(log n).
+  [[gnu::always_inline]] inline void decrease(std::uint64_t key, Index cell) noexcept {
+    const Index slot = pos_[cell];
+    if (slot == in_front) {
+      front_key_ = key;
+    } else if (has_front_ && key < front_key_) {
+      remove_slot(slot);
+      sift_up(size_++, front_key_, front_cell_);
+      set_front(key, cell);
+    } else {
+      sift_up(slot, key, cell);
+    }
+  }
+
+  /// Removes and returns the cell with the least key. O(1) from the front slot, else O(log n).
+  [[gnu::always_inline]] inline Index pop() noexcept {
+    if (has_front_) {
+      has_front_ = false;
+      return front_cell_;
+    }
+    const Index top = cells_[0];
+    if (--size_ > 0) refill_root(keys_[size_], cells_[size_]);
+    return top;
+  }
+
+ private:
+  void set_front(std::uint64_t key, Index cell) noexcept {
+    front_key_ = key;
+    front_cell_ = cell;
+    has_front_ = true;
+    pos_[cell] = in_front;
+  }
+  void place(std::size_t i, std::uint64_t key, Index cell) noexcept {
+    keys_[i] = key;
+    cells_[i] = cell;
+    pos_[cell] = static_cast<Index>(i);
+  }
+  void remove_slot(std::size_t i) noexcept {
+    --size_;
+    if (i == size_) return;
+    const std::uint64_t k = keys_[size_];
+    const Index c = cells_[size_];
+    if (i > 0 && k < keys_[(i - 1) / arity]) {
+      sift_up(i, k, c);
+    } else {
+      sift_down(i, k, c);
+    }
+  }
+  void sift_up(std::size_t i, std::uint64_t key, Index cell) noexcept {
+    while (i > 0) {
+      const std::size_t p = (i - 1) / arity;
+      if (key >= keys_[p]) break;
+      place(i, keys_[p], cells_[p]);
+      i = p;
+    }
+    place(i, key, cell);
+  }
+  // Floyd's bottom-up refill, as in OpenList.
+  void refill_root(std::uint64_t key, Index cell) noexcept {
+    std::size_t i = 0;
+    for (;;) {
+      const std::size_t first = arity * i + 1;
+      if (first >= size_) break;
+      const std::size_t best = least_child(first);
+      place(i, keys_[best], cells_[best]);
+      i = best;
+    }
+    sift_up(i, key, cell);
+  }
+  std::size_t least_child(std::size_t first) const noexcept {
+    if (first + arity <= size_) {  // a full family: a branch-free tournament
+      const std::size_t a = first + static_cast<std::size_t>(keys_[first + 1] < keys_[first]);
+      const std::size_t b = first + 2 + static_cast<std::size_t>(keys_[first + 3] < keys_[first + 2]);
+      // A mask of the native width (the same pick as OpenList's 64-bit one), kept opaque so
+      // the compiler cannot turn the picks into branches.
+      std::size_t pick_b = 0 - static_cast<std::size_t>(keys_[b] < keys_[a]);
+      asm("" : "+r"(pick_b));
+      return a ^ ((a ^ b) & pick_b);
+    }
+    std::size_t best = first;
+    for (std::size_t c = first + 1; c < size_; ++c) best = keys_[c] < keys_[best] ? c : best;
+    return best;
+  }
+  void sift_down(std::size_t i, std::uint64_t key, Index cell) noexcept {
+    for (;;) {
+      const std::size_t first = arity * i + 1;
+      if (first >= size_) break;
+      const std::size_t best = least_child(first);
+      if (keys_[best] >= key) break;
+      place(i, keys_[best], cells_[best]);
+      i = best;
+    }
+    place(i, key, cell);
+  }
+
+  std::uint64_t* keys_;
+  Index* cells_;
+  Index* pos_;
+  std::size_t capacity_;
+  std::size_t size_ = 0;
+  std::uint64_t front_key_ = 0;
+  Index front_cell_ = 0;
+  bool has_front_ = false;
+};
+
+}  // namespace fastnav::core::detail

@@ -1,0 +1,194 @@
+// CompactFastAStar's search: planner.cpp's search step for step, with 16-bit cell indices in
+// the open list (basic_open_list.hpp). Keep the two in step: tests/core/test_compact_planner.cpp
+// compares them query by query (status, cost, expansions, every path cell).
+#include "fastnav/core/compact_planner.hpp"
+
+#include "basic_open_list.hpp"
+
+namespace fastnav::core {
+namespace {
+
+using Index = std::uint16_t;
+using OpenList = detail::BasicOpenList<Index>;
+
+constexpr std::uint16_t kMaxSearchId = 0x0FFF;
+constexpr std::uint16_t kClosedBit = 0x8;
+constexpr std::uint16_t kDirMask = 0x7;
+constexpr std::uint32_t kNoCost = 0xFFFFFFFFU;
+
+template <class H>
+[[gnu::always_inline]] inline std::uint64_t key_of(std::int32_t x, std::int32_t y, std::uint32_t g, CellXY goal,
+                                                   std::uint32_t wq) noexcept {
+  const std::uint64_t f = g + weighted(H::h(abs_diff(x, goal.x), abs_diff(y, goal.y)), wq);
+  return ((f < kNoCost ? f : kNoCost) << 32) | ~g;
+}
+
+template <class H>
+struct Relax {
+  std::uint32_t* g;
+  std::uint16_t* mark;
+  OpenList& open;
+  std::uint16_t id;
+  CellXY goal;
+  std::uint32_t wq;
+  std::uint32_t g_from = 0;
+  bool open_full = false;
+
+  [[gnu::always_inline]] inline void operator()(std::uint32_t v, std::uint32_t step_cost, std::uint16_t dir,
+                                                std::int32_t vx, std::int32_t vy) noexcept {
+    const std::uint32_t gv = g_from + step_cost;
+    const std::uint16_t mv = mark[v];
+    const bool seen = (mv >> 4) == id;
+    if (seen && gv >= g[v]) return;
+    const bool in_open = seen && (mv & kClosedBit) == 0;
+    if (!in_open && open.full()) {
+      open_full = true;
+      return;
+    }
+    g[v] = gv;
+    mark[v] = static_cast<std::uint16_t>((id << 4) | dir);
+    const std::uint64_t key = key_of<H>(vx, vy, gv, goal, wq);
+    // v < capacity <= 0xFFFF: the class's static_assert.
+    if (in_open) {
+      open.decrease(key, static_cast<Index>(v));
+    } else {
+      open.push(key, static_cast<Index>(v));
+    }
+  }
+};
+
+}  // namespace
+
+std::uint16_t CompactPlannerBase::next_search_id() noexcept {
+  if (search_id_ >= kMaxSearchId) {
+    for (std::size_t i = 0; i < capacity_; ++i) mark_[i] = 0;
+    search_id_ = 0;
+  }
+  return ++search_id_;
+}
+
+PlanResult CompactPlannerBase::plan(const GridView& grid, CellXY start, CellXY goal, const PlanOptions& options,
+                                    PathSpan& path) noexcept {
+  path.size = 0;
+  PlanResult r;
+  if (!(options.weight >= 0.0F && options.weight <= 255.0F)) return r.status = PlanStatus::bad_options, r;
+  if (grid.cells == nullptr || grid.padded_cells() > capacity_) return r.status = PlanStatus::map_too_large, r;
+  if (!grid.contains(start)) return r.status = PlanStatus::start_outside, r;
+  if (!grid.contains(goal)) return r.status = PlanStatus::goal_outside, r;
+  if (step::enter_cost(1, grid.at(start), options.unknown_as) == step::blocked) return r.status = PlanStatus::start_blocked, r;
+  if (step::enter_cost(1, grid.at(goal), options.unknown_as) == step::blocked) return r.status = PlanStatus::goal_blocked, r;
+
+  const std::uint32_t s = grid.index(start);
+  const std::uint32_t t = grid.index(goal);
+  const bool eight = options.connectivity == Connectivity::eight;
+  switch (options.heuristic) {
+    case Heuristic::manhattan: return eight ? search<heuristic::Manhattan, true>(grid, s, t, options, path) : search<heuristic::Manhattan, false>(grid, s, t, options, path);
+    case Heuristic::chebyshev: return eight ? search<heuristic::Chebyshev, true>(grid, s, t, options, path) : search<heuristic::Chebyshev, false>(grid, s, t, options, path);
+    case Heuristic::octile: return eight ? search<heuristic::Octile, true>(grid, s, t, options, path) : search<heuristic::Octile, false>(grid, s, t, options, path);
+    case Heuristic::euclidean: return eight ? search<heuristic::Euclidean, true>(grid, s, t, options, path) : search<heuristic::Euclidean, false>(grid, s, t, options, path);
+    case Heuristic::squared_euclidean: return eight ? search<heuristic::SquaredEuclidean, true>(grid, s, t, options, path) : search<heuristic::SquaredEuclidean, false>(grid, s, t, options, path);
+  }
+  return r.status = PlanStatus::bad_options, r;
+}
+
+template <class H, bool Eight>
+PlanResult CompactPlannerBase::search(const GridView& grid, std::uint32_t start, std::uint32_t goal,
+                                      const PlanOptions& options, PathSpan& path) noexcept {
+  PlanResult r;
+  if (unknown_as_ != options.unknown_as || !tables_ready_) {
+    for (unsigned c = 0; c < 256; ++c) {
+      straight_[c] = step::enter_cost(step::straight, static_cast<Cost>(c), options.unknown_as);
+      diagonal_[c] = step::enter_cost(step::diagonal, static_cast<Cost>(c), options.unknown_as);
+    }
+    unknown_as_ = options.unknown_as;
+    tables_ready_ = true;
+  }
+  const Cost* const cells = grid.cells;
+  const auto stride = static_cast<std::uint32_t>(grid.stride());
+  // Direction d: 0 N, 1 S, 2 W, 3 E, 4 NW, 5 NE, 6 SW, 7 SE; back[d] undoes the step.
+  const std::uint32_t back[8] = {stride, 0U - stride, 1U, 0U - 1U, stride + 1U, stride - 1U, 1U - stride, 0U - stride - 1U};
+  // The padded index is below 2^16 here, so the row is an exact integer division's result.
+  const CellXY goal_xy = grid.cell(goal);
+  const std::uint32_t wq = weight_q8(options.weight);
+  const std::uint16_t id = next_search_id();
+  const auto open_mark = static_cast<std::uint16_t>(id << 4);
+  std::uint32_t* const g = g_;
+  std::uint16_t* const mark = mark_;
+  OpenList open(keys_, slots_, pos_, open_capacity_);
+
+  g[start] = 0;
+  mark[start] = open_mark;
+  const CellXY start_xy = grid.cell(start);
+  open.push(key_of<H>(start_xy.x, start_xy.y, 0, goal_xy, wq), static_cast<Index>(start));
+  Relax<H> relax{g, mark, open, id, goal_xy, wq};
+  const std::uint32_t budget = options.max_expansions != 0 ? options.max_expansions : 0xFFFFFFFFU;
+  constexpr std::uint32_t kMaxExpandableG = 0xFFFFFFFFU - step::enter_cost(step::diagonal, cost::max_level);
+  while (!open.empty()) {
+    const std::uint32_t u = open.pop();
+    if (r.expansions == budget) {
+      r.status = PlanStatus::budget_exhausted;
+      return r;
+    }
+    mark[u] = static_cast<std::uint16_t>(mark[u] | kClosedBit);
+    ++r.expansions;
+    if (u == goal) break;
+
+    const std::uint32_t gu = g[u];
+    const std::uint32_t row = u / stride;
+    const auto uy = static_cast<std::int32_t>(row) - 1;
+    const auto ux = static_cast<std::int32_t>(u - row * stride) - 1;
+    if (gu > kMaxExpandableG) {
+      r.status = PlanStatus::cost_overflow;
+      return r;
+    }
+    relax.g_from = gu;
+    const std::uint32_t n = u - stride, so = u + stride, w = u - 1, e = u + 1;
+    const std::uint32_t cn = straight_[cells[n]], cs = straight_[cells[so]];
+    const std::uint32_t cw = straight_[cells[w]], ce = straight_[cells[e]];
+    if (cn) relax(n, cn, 0, ux, uy - 1);
+    if (cs) relax(so, cs, 1, ux, uy + 1);
+    if (cw) relax(w, cw, 2, ux - 1, uy);
+    if (ce) relax(e, ce, 3, ux + 1, uy);
+    if constexpr (Eight) {
+      if (cn && cw) {
+        if (const std::uint32_t c = diagonal_[cells[n - 1]]) relax(n - 1, c, 4, ux - 1, uy - 1);
+      }
+      if (cn && ce) {
+        if (const std::uint32_t c = diagonal_[cells[n + 1]]) relax(n + 1, c, 5, ux + 1, uy - 1);
+      }
+      if (cs && cw) {
+        if (const std::uint32_t c = diagonal_[cells[so - 1]]) relax(so - 1, c, 6, ux - 1, uy + 1);
+      }
+      if (cs && ce) {
+        if (const std::uint32_t c = diagonal_[cells[so + 1]]) relax(so + 1, c, 7, ux + 1, uy + 1);
+      }
+    }
+    if (relax.open_full) {
+      r.status = PlanStatus::open_list_full;
+      return r;
+    }
+  }
+  if ((mark[goal] >> 4) != id || (mark[goal] & kClosedBit) == 0) {
+    r.status = PlanStatus::no_path;
+    return r;
+  }
+
+  r.cost_units = g[goal];
+  std::uint32_t cells_on_path = 1;
+  for (std::uint32_t c = goal; c != start; c += back[mark[c] & kDirMask]) ++cells_on_path;
+  r.path_cells = cells_on_path;
+  if (cells_on_path > path.capacity) {
+    r.status = PlanStatus::path_buffer_too_small;
+    return r;
+  }
+  std::uint32_t i = cells_on_path;
+  for (std::uint32_t c = goal;; c += back[mark[c] & kDirMask]) {
+    path.data[--i] = grid.cell(c);
+    if (c == start) break;
+  }
+  path.size = cells_on_path;
+  r.status = PlanStatus::found;
+  return r;
+}
+
+}  // namespace fastnav::core

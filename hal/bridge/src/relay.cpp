@@ -1,0 +1,233 @@
+#include "fastnav/bridge/relay.hpp"
+
+#include <chrono>
+#include <system_error>
+#include <vector>
+
+namespace fastnav::bridge {
+namespace {
+
+hal::Micros steady_us() {
+  return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+void sleep_for_us(hal::Micros us) {
+  if (us > 0) std::this_thread::sleep_for(std::chrono::microseconds(us));
+}
+
+std::string reason(const hal::IoResult& r) {
+  std::string text = hal::to_string(r.status);
+  if (r.sys_errno != 0) text += " (" + std::generic_category().message(r.sys_errno) + ")";
+  return text;
+}
+
+void add(LinkStats& sum, const LinkStats& s) {
+  sum.frames_in += s.frames_in;
+  sum.frames_out += s.frames_out;
+  sum.messages_in += s.messages_in;
+  sum.messages_out += s.messages_out;
+  sum.dropped_messages += s.dropped_messages;
+  sum.duplicates += s.duplicates;
+  sum.errors += s.errors;
+  sum.error_frames += s.error_frames;
+}
+
+}  // namespace
+
+struct Relay::Slot {
+  explicit Slot(RelayEndpoint e) : endpoint(std::move(e)) {}
+  std::shared_ptr<hal::ByteStream> get() const {
+    std::lock_guard lock(mutex);
+    return stream;
+  }
+  RelayEndpoint endpoint;
+  mutable std::mutex mutex;
+  std::shared_ptr<hal::ByteStream> stream;
+  std::function<LinkStats()> stats;
+  LinkStats closed_sum{};
+  EndpointCounters counters{};
+  hal::Micros next_open_us = 0;
+  std::string last_logged_error;
+};
+
+Relay::Relay(RelayEndpoint a, RelayEndpoint b, RelayOptions options)
+    : options_(std::move(options)), a_(std::make_unique<Slot>(std::move(a))), b_(std::make_unique<Slot>(std::move(b))) {
+  if (options_.chunk == 0) options_.chunk = 1024;
+}
+
+Relay::~Relay() { stop(); }
+
+void Relay::log(const std::string& line) const {
+  if (options_.log) options_.log(line);
+}
+
+std::string Relay::failure() const {
+  std::lock_guard lock(mutex_);
+  return failure_;
+}
+
+void Relay::fail(const std::string& why) {
+  {
+    std::lock_guard lock(mutex_);
+    if (failure_.empty()) failure_ = why;
+  }
+  failed_.store(true);
+  log(why);
+}
+
+bool Relay::start(hal::Micros open_timeout_us) {
+  if (running_.load()) return true;
+  for (Slot* s : {a_.get(), b_.get()}) {
+    if (s->endpoint.listener) continue;
+    OpenedStream o = s->endpoint.open(open_timeout_us);
+    if (!o.stream) {
+      std::lock_guard lock(mutex_);
+      failure_ = s->endpoint.name + ": " + (o.error.empty() ? std::string("could not be opened") : o.error);
+      return false;
+    }
+    std::lock_guard lock(s->mutex);
+    s->stream = std::move(o.stream);
+    s->stats = std::move(o.stats);
+    s->counters.up = true;
+    ++s->counters.opens;
+  }
+  stop_.store(false);
+  running_.store(true);
+  ab_ = std::thread([this] { pump(*a_, *b_, a_to_b_, true); });
+  ba_ = std::thread([this] { pump(*b_, *a_, b_to_a_, false); });
+  return true;
+}
+
+void Relay::stop() {
+  stop_.store(true);
+  if (ab_.joinable()) ab_.join();
+  if (ba_.joinable()) ba_.join();
+  for (Slot* s : {a_.get(), b_.get()}) {
+    std::lock_guard lock(s->mutex);
+    if (s->stream && s->stats) add(s->closed_sum, s->stats());
+    s->stats = nullptr;
+    s->stream.reset();
+    s->counters.up = false;
+  }
+  running_.store(false);
+}
+
+void Relay::close_slot(Slot& slot, const std::shared_ptr<hal::ByteStream>& stream, const std::string& why) {
+  {
+    std::lock_guard lock(slot.mutex);
+    if (slot.stream != stream || !stream) return;  // the other thread got there first
+    if (slot.stats) add(slot.closed_sum, slot.stats());
+    slot.stats = nullptr;
+    slot.stream.reset();
+    slot.counters.up = false;
+    ++slot.counters.closes;
+    slot.counters.last_error = why;
+    slot.next_open_us = steady_us();  // reconnect at once the first time, then paced
+  }
+  if (!slot.endpoint.reopen && !slot.endpoint.listener) {
+    fail(slot.endpoint.name + ": " + why);
+    return;
+  }
+  log(slot.endpoint.name + ": " + why + (slot.endpoint.listener ? "; waiting for the next client" : "; reconnecting"));
+}
+
+bool Relay::reopen(Slot& slot, hal::Micros timeout_us) {
+  const RelayEndpoint& e = slot.endpoint;
+  if (!e.reopen && !e.listener) {  // gone for good (the relay has failed); pace the loop
+    sleep_for_us(options_.read_timeout_us);
+    return false;
+  }
+  const hal::Micros now = steady_us();
+  hal::Micros due = 0;
+  {
+    std::lock_guard lock(slot.mutex);
+    due = slot.next_open_us;
+  }
+  if (!e.listener && now < due) {
+    sleep_for_us(std::min<hal::Micros>(due - now, 50 * hal::kMicrosPerMilli));
+    return false;
+  }
+  OpenedStream o = e.open(e.listener ? options_.read_timeout_us : timeout_us);
+  if (o.stream) {
+    {
+      std::lock_guard lock(slot.mutex);
+      slot.stream = std::move(o.stream);
+      slot.stats = std::move(o.stats);
+      slot.counters.up = true;
+      ++slot.counters.opens;
+      slot.last_logged_error.clear();
+    }
+    log(e.name + (e.listener ? ": client connected" : ": connected"));
+    return true;
+  }
+  if (e.listener && o.error.empty()) return false;  // no client within the time-out: not an error
+  bool new_error = false;
+  {
+    std::lock_guard lock(slot.mutex);
+    ++slot.counters.open_failures;
+    slot.counters.last_error = o.error;
+    slot.next_open_us = steady_us() + options_.reopen_interval_us;
+    new_error = o.error != slot.last_logged_error;
+    slot.last_logged_error = o.error;
+  }
+  if (new_error) log(e.name + ": " + o.error + "; retrying every " +
+                     std::to_string(options_.reopen_interval_us / hal::kMicrosPerMilli) + " ms");
+  if (e.listener) sleep_for_us(options_.reopen_interval_us);
+  return false;
+}
+
+void Relay::pump(Slot& from, Slot& to, DirectionCounters& counters, bool from_a) {
+  std::vector<std::uint8_t> buffer(options_.chunk);
+  const hal::Micros reopen_timeout = 10 * options_.read_timeout_us;
+  while (!stop_.load() && !failed_.load()) {
+    const std::shared_ptr<hal::ByteStream> source = from.get();
+    if (!source) {
+      reopen(from, reopen_timeout);
+      continue;
+    }
+    const hal::IoResult r = source->read(buffer, options_.read_timeout_us);
+    if (r.ok() && r.bytes > 0) {
+      const std::span<const std::uint8_t> chunk(buffer.data(), r.bytes);
+      if (options_.tap) options_.tap(chunk, from_a);
+      const std::shared_ptr<hal::ByteStream> sink = to.get();
+      hal::IoResult w{hal::IoStatus::closed, 0, 0};
+      if (sink) w = sink->write(chunk, options_.write_timeout_us);
+      {
+        std::lock_guard lock(mutex_);
+        ++counters.chunks;
+        counters.bytes += w.bytes;
+        counters.drops += r.bytes - std::min(w.bytes, r.bytes);
+        if (sink && w.status == hal::IoStatus::error) ++counters.errors;
+      }
+      if (sink && w.status == hal::IoStatus::closed) close_slot(to, sink, reason(w) + " while writing");
+      continue;
+    }
+    if (r.status == hal::IoStatus::closed) {
+      close_slot(from, source, reason(r));
+    } else if (r.status == hal::IoStatus::error) {
+      {
+        std::lock_guard lock(mutex_);
+        ++counters.errors;
+      }
+      sleep_for_us(10 * hal::kMicrosPerMilli);  // an error that repeats must not spin
+    }
+  }
+}
+
+RelayCounters Relay::counters() const {
+  RelayCounters c;
+  {
+    std::lock_guard lock(mutex_);
+    c.a_to_b = a_to_b_;
+    c.b_to_a = b_to_a_;
+  }
+  for (auto [slot, out] : {std::pair{a_.get(), &c.a}, std::pair{b_.get(), &c.b}}) {
+    std::lock_guard lock(slot->mutex);
+    *out = slot->counters;
+    out->link = slot->closed_sum;
+    if (slot->stream && slot->stats) add(out->link, slot->stats());
+  }
+  return c;
+}
+
+}  // namespace fastnav::bridge

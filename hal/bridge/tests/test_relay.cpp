@@ -1,0 +1,178 @@
+// The relay engine: bytes both ways through two relays joined by CAN (the loopback bus), the
+// counters, a reconnecting endpoint, and one that may not reconnect (the relay fails with
+// its name and reason). Wall clock; generous bounds.
+#include <catch2/catch.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <thread>
+#include <vector>
+
+#include "fastnav/bridge/can_byte_stream.hpp"
+#include "fastnav/bridge/loopback_can.hpp"
+#include "fastnav/bridge/relay.hpp"
+#include "memory_pipe.hpp"
+
+namespace {
+
+using namespace fastnav;
+using Bytes = std::vector<std::uint8_t>;
+
+class SteadyClock final : public hal::Clock {
+ public:
+  hal::Micros now_us() const noexcept override {
+    return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  }
+};
+const SteadyClock kClock;
+
+/// An endpoint that hands out a prepared stream once (then, if reopened, the next one).
+bridge::RelayEndpoint once(std::string name, std::vector<std::unique_ptr<hal::ByteStream>> streams, bool reopen) {
+  auto pool = std::make_shared<std::vector<std::unique_ptr<hal::ByteStream>>>(std::move(streams));
+  auto next = std::make_shared<std::size_t>(0);
+  bridge::RelayEndpoint e;
+  e.name = std::move(name);
+  e.reopen = reopen;
+  e.open = [pool, next](hal::Micros) -> bridge::OpenedStream {
+    if (*next >= pool->size()) return {nullptr, "no more streams", {}};
+    return {std::move((*pool)[(*next)++]), {}, {}};
+  };
+  return e;
+}
+
+bridge::RelayEndpoint can_endpoint(std::string name, hal::CanBus& bus, bool first) {
+  bridge::RelayEndpoint e;
+  e.name = std::move(name);
+  e.open = [&bus, first](hal::Micros) -> bridge::OpenedStream {
+    bridge::CanStreamOptions o;
+    o.tx_id = first ? 0x600 : 0x601;
+    o.rx_id = first ? 0x601 : 0x600;
+    auto s = std::make_unique<bridge::CanByteStream>(bus, kClock, o);
+    bridge::CanByteStream* raw = s.get();
+    return {std::move(s), {}, [raw] {
+              const bridge::CanStreamStats st = raw->stats();
+              bridge::LinkStats l;
+              l.frames_in = st.rx.frames;
+              l.frames_out = st.tx.frames;
+              l.messages_in = st.rx.messages;
+              l.messages_out = st.tx.messages;
+              return l;
+            }};
+  };
+  return e;
+}
+
+Bytes read_n(hal::ByteStream& s, std::size_t n, double seconds) {
+  Bytes out;
+  std::uint8_t buf[512];
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (out.size() < n && std::chrono::steady_clock::now() < end) {
+    const hal::IoResult r = s.read(buf, 50 * hal::kMicrosPerMilli);
+    if (r.ok()) out.insert(out.end(), buf, buf + r.bytes);
+  }
+  return out;
+}
+
+template <class P>
+bool eventually(double seconds, P&& pred) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < end) {
+    if (pred()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return pred();
+}
+
+}  // namespace
+
+TEST_CASE("relay: a pipe, CAN, a pipe: bytes both ways, counted on both relays") {
+  test::MemoryPipe left, right;
+  auto left_user = left.end(0), right_user = right.end(1);
+  auto net = bridge::LoopbackCanNetwork::create();
+  auto n1 = net->attach(4096), n2 = net->attach(4096);
+  std::vector<std::unique_ptr<hal::ByteStream>> l, r;
+  l.push_back(left.end(1));
+  r.push_back(right.end(0));
+  bridge::Relay one(once("pipe-left", std::move(l), false), can_endpoint("can-1", *n1, true));
+  bridge::Relay two(can_endpoint("can-2", *n2, false), once("pipe-right", std::move(r), false));
+  REQUIRE(one.start(hal::kMicrosPerSecond));
+  REQUIRE(two.start(hal::kMicrosPerSecond));
+  Bytes ab(30000), ba(20000);
+  for (std::size_t i = 0; i < ab.size(); ++i) ab[i] = static_cast<std::uint8_t>(i * 7);
+  for (std::size_t i = 0; i < ba.size(); ++i) ba[i] = static_cast<std::uint8_t>(i * 13 + 1);
+  REQUIRE(left_user->write(ab, hal::kMicrosPerSecond).ok());
+  REQUIRE(right_user->write(ba, hal::kMicrosPerSecond).ok());
+  CHECK(read_n(*right_user, ab.size(), 20) == ab);
+  CHECK(read_n(*left_user, ba.size(), 20) == ba);
+  const bridge::RelayCounters c1 = one.counters(), c2 = two.counters();
+  CHECK(c1.a_to_b.bytes == ab.size());
+  CHECK(c1.b_to_a.bytes == ba.size());
+  CHECK(c2.a_to_b.bytes == ab.size());
+  CHECK(c2.b_to_a.bytes == ba.size());
+  CHECK(c1.a_to_b.drops + c1.b_to_a.drops + c2.a_to_b.drops + c2.b_to_a.drops == 0);
+  CHECK(c1.a_to_b.errors + c1.b_to_a.errors == 0);
+  CHECK(c1.b.link.frames_out >= ab.size() / 7);
+  CHECK(c2.a.link.frames_in >= ab.size() / 7);
+  CHECK(c1.b.link.messages_out == c2.a.link.messages_in);
+  CHECK(c1.a.up);
+  CHECK(c1.a.opens == 1);
+  CHECK(one.running());
+  one.stop();
+  two.stop();
+  CHECK_FALSE(one.running());
+  CHECK(one.failure().empty());
+}
+
+TEST_CASE("relay: an endpoint that may reconnect comes back, bytes for it meanwhile are dropped and counted") {
+  test::MemoryPipe p1, p2, other;
+  auto user1 = p1.end(0), user2 = p2.end(0), far = other.end(0);
+  std::vector<std::unique_ptr<hal::ByteStream>> a, b;
+  a.push_back(p1.end(1));
+  a.push_back(p2.end(1));
+  b.push_back(other.end(1));
+  bridge::RelayOptions o;
+  o.reopen_interval_us = 100 * hal::kMicrosPerMilli;
+  std::vector<std::string> lines;
+  std::mutex m;
+  o.log = [&](const std::string& line) {
+    std::lock_guard lock(m);
+    lines.push_back(line);
+  };
+  bridge::Relay relay(once("tcp:robot:8101", std::move(a), true), once("far", std::move(b), false), o);
+  REQUIRE(relay.start(hal::kMicrosPerSecond));
+  const Bytes hello = {1, 2, 3};
+  REQUIRE(far->write(hello, 0).ok());
+  CHECK(read_n(*user1, 3, 5) == hello);
+  user1->close();  // the connection drops
+  REQUIRE(eventually(5, [&] { return relay.counters().a.opens == 2; }));
+  REQUIRE(far->write(hello, 0).ok());
+  CHECK(read_n(*user2, 3, 5) == hello);
+  const bridge::RelayCounters c = relay.counters();
+  CHECK(c.a.closes == 1);
+  CHECK(c.a.up);
+  CHECK(relay.running());
+  std::lock_guard lock(m);
+  bool said = false;
+  for (const auto& l : lines) said = said || l.find("tcp:robot:8101: closed") != std::string::npos;
+  CHECK(said);
+}
+
+TEST_CASE("relay: an endpoint that may not reconnect ends the relay with its name and the reason") {
+  test::MemoryPipe p, q;
+  auto user = p.end(0), far = q.end(0);
+  std::vector<std::unique_ptr<hal::ByteStream>> a, b;
+  a.push_back(p.end(1));
+  b.push_back(q.end(1));
+  bridge::Relay relay(once("serial:/dev/ttyUSB0@9600", std::move(a), false), once("far", std::move(b), false));
+  REQUIRE(relay.start(hal::kMicrosPerSecond));
+  user->close();
+  REQUIRE(eventually(5, [&] { return !relay.running(); }));
+  CHECK(relay.failure().find("serial:/dev/ttyUSB0@9600: closed") == 0);
+  relay.stop();
+}
+
+TEST_CASE("relay: an endpoint that cannot be opened fails start() with its name and reason") {
+  bridge::Relay relay(once("tcp:127.0.0.1:1", {}, true), once("far", {}, false));
+  CHECK_FALSE(relay.start(hal::kMicrosPerSecond));
+  CHECK(relay.failure() == "tcp:127.0.0.1:1: no more streams");
+}

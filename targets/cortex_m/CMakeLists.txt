@@ -1,0 +1,82 @@
+# targets/cortex_m: the bare-metal image of the static core for a Cortex-M4F, run on QEMU's
+# mps2-an386 board. Configure with toolchains/arm-none-eabi.cmake, -DFASTNAV_CPU=cortex-m4f,
+# -DFASTNAV_BUILD_HOST=OFF -DFASTNAV_BUILD_TESTS=OFF -DFASTNAV_BUILD_CORTEX_M=ON
+# (scripts/cross-test does). No heap, no C library: the image links -nostdlib, with libm and
+# libgcc only, so nothing in it can allocate (the link tests below prove the link would fail).
+if(NOT CMAKE_SYSTEM_NAME STREQUAL "Generic" OR NOT CMAKE_CXX_COMPILER MATCHES "arm-none-eabi")
+  message(FATAL_ERROR "targets/cortex_m needs -DCMAKE_TOOLCHAIN_FILE=toolchains/arm-none-eabi.cmake")
+endif()
+if(NOT FASTNAV_CPU)
+  message(FATAL_ERROR "targets/cortex_m needs a CPU: -DFASTNAV_CPU=cortex-m4f (cmake/cpu/)")
+endif()
+
+add_subdirectory(scenario)
+
+set(_bare_metal_compile -fno-exceptions -fno-rtti -fno-threadsafe-statics -ffunction-sections -fdata-sections)
+# The core's objects, section by section, so the linker drops what the image does not call.
+target_compile_options(fastnav_core PRIVATE -ffunction-sections -fdata-sections)
+
+set(_linker_script ${CMAKE_CURRENT_SOURCE_DIR}/mps2_an386.ld)
+set(_bare_metal_link -nostdlib -T ${_linker_script} LINKER:--gc-sections)
+
+# The startup, semihosting and the few C runtime functions the compiler's code calls.
+add_library(fastnav_cortex_m_runtime OBJECT startup.cpp semihosting.cpp runtime.cpp)
+target_include_directories(fastnav_cortex_m_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(fastnav_cortex_m_runtime PRIVATE ${_bare_metal_compile})
+target_link_libraries(fastnav_cortex_m_runtime PRIVATE fastnav_warnings)
+set_source_files_properties(runtime.cpp PROPERTIES COMPILE_OPTIONS "-ffreestanding;-fno-tree-loop-distribute-patterns")
+
+# fastnav_cortex_m_image(NAME SOURCES...): an image linked like the real one.
+function(fastnav_cortex_m_image name)
+  add_executable(${name} ${ARGN})
+  set_target_properties(${name} PROPERTIES SUFFIX .elf LINK_DEPENDS ${_linker_script})
+  target_compile_options(${name} PRIVATE ${_bare_metal_compile})
+  target_link_options(${name} PRIVATE ${_bare_metal_link} LINKER:-Map=$<TARGET_FILE_DIR:${name}>/${name}.map)
+  # The startup's objects go in whole (the vector table); libm and libgcc come last.
+  target_link_libraries(${name} PRIVATE
+    fastnav_cortex_m_runtime fastnav_cortex_m_scenario fastnav::core fastnav_warnings m gcc)
+endfunction()
+
+fastnav_cortex_m_image(fastnav-cortex-m main.cpp)
+find_program(FASTNAV_ARM_SIZE arm-none-eabi-size REQUIRED)
+add_custom_command(TARGET fastnav-cortex-m POST_BUILD
+  COMMAND ${FASTNAV_ARM_SIZE} $<TARGET_FILE:fastnav-cortex-m>
+  COMMENT "fastnav-cortex-m: flash = text + data, RAM = data + bss (bss includes the stack)")
+
+# The tests of the image (ctest in this build folder).
+find_program(FASTNAV_QEMU_SYSTEM_ARM qemu-system-arm)
+if(FASTNAV_QEMU_SYSTEM_ARM)
+  set(_qemu ${FASTNAV_QEMU_SYSTEM_ARM} -M mps2-an386 -nographic -monitor none -serial none -semihosting -kernel)
+  # Passes on exit status 0, which the image returns only when every figure matched.
+  set(_run "cortex_m: the paper-room scenario on qemu-system-arm mps2-an386 gives the host's figures")
+  add_test(NAME ${_run} COMMAND ${_qemu} $<TARGET_FILE:fastnav-cortex-m>)
+  set_tests_properties(${_run} PROPERTIES TIMEOUT 120 FAIL_REGULAR_EXPRESSION "MISMATCH|FAULT")
+  # The status really comes back: an image whose main returns 7 makes QEMU exit 7.
+  fastnav_cortex_m_image(cortex_m_probe_exit_status probes/exit_status.cpp)
+  add_test(NAME "cortex_m: the image's exit status comes back through semihosting"
+    COMMAND sh -c "\"$0\" \"$@\"; test $? -eq 7" ${_qemu} $<TARGET_FILE:cortex_m_probe_exit_status>)
+  set_tests_properties("cortex_m: the image's exit status comes back through semihosting" PROPERTIES TIMEOUT 60)
+else()
+  message(WARNING "qemu-system-arm not found: the image is built but not run (scripts/deps --cross installs it)")
+endif()
+
+# Link proofs: images that allocate, or that need more RAM than the budget, must not link.
+# Each is built by the test (not by `all`) and passes only on the linker's own complaint.
+fastnav_cortex_m_image(cortex_m_probe_malloc EXCLUDE_FROM_ALL probes/calls_malloc.cpp)
+fastnav_cortex_m_image(cortex_m_probe_new EXCLUDE_FROM_ALL probes/calls_new.cpp)
+fastnav_cortex_m_image(cortex_m_probe_ram EXCLUDE_FROM_ALL probes/over_budget.cpp)
+add_test(NAME "cortex_m: an image that calls malloc does not link"
+  COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target cortex_m_probe_malloc)
+set_tests_properties("cortex_m: an image that calls malloc does not link" PROPERTIES
+  PASS_REGULAR_EXPRESSION "undefined reference to `malloc'")
+add_test(NAME "cortex_m: an image that calls operator new does not link"
+  COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target cortex_m_probe_new)
+set_tests_properties("cortex_m: an image that calls operator new does not link" PROPERTIES
+  PASS_REGULAR_EXPRESSION "undefined reference to `operator new")
+add_test(NAME "cortex_m: an image over the 64 KiB RAM budget does not link"
+  COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target cortex_m_probe_ram)
+set_tests_properties("cortex_m: an image over the 64 KiB RAM budget does not link" PROPERTIES
+  PASS_REGULAR_EXPRESSION "region `RAM' overflowed")
+set_tests_properties("cortex_m: an image that calls malloc does not link"
+  "cortex_m: an image that calls operator new does not link"
+  "cortex_m: an image over the 64 KiB RAM budget does not link" PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)

@@ -1,0 +1,65 @@
+# targets/linux_arm: fastnav-arm, the navigation controller for the robot's onboard computer
+# (aarch64 or armhf Linux): `run` (the controller on a Pioneer over serial or TCP) and `probe`,
+# the same commands as the host tool's, from the same sources (app/cli), over the same
+# backends (hal/pioneer, hal/posix) and controller (app/navigator), with the Moving AI map
+# reader (app/maps/src/movingai.cpp: the one reader that needs no library). Without the host
+# tool's offline commands, other map formats and simulator, so it needs no Boost, libpng,
+# yaml-cpp or netpbm built for the target: CLI11 and nlohmann-json are header-only. Configure with a toolchains/ file and
+# -DFASTNAV_BUILD_HOST=OFF -DFASTNAV_BUILD_LINUX_ARM=ON (scripts/cross-test does).
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# The libraries the controller needs, when the host build did not bring them; only what
+# fastnav-arm links is built, and their own test suites stay with the host build.
+if(NOT TARGET fastnav::navigator)
+  block(SCOPE_FOR VARIABLES)
+    set(FASTNAV_BUILD_TESTS OFF)
+    add_subdirectory(${PROJECT_SOURCE_DIR}/hal ${CMAKE_BINARY_DIR}/hal EXCLUDE_FROM_ALL)
+    add_subdirectory(${PROJECT_SOURCE_DIR}/app/navigator ${CMAKE_BINARY_DIR}/app/navigator EXCLUDE_FROM_ALL)
+  endblock()
+endif()
+
+set(_cli ${PROJECT_SOURCE_DIR}/app/cli)
+set(_maps ${PROJECT_SOURCE_DIR}/app/maps)
+add_executable(fastnav-arm
+  main.cpp
+  ${_cli}/src/cmd_run.cpp
+  ${_cli}/src/cmd_probe.cpp
+  ${_cli}/src/stats.cpp
+  ${_maps}/src/movingai.cpp)
+target_include_directories(fastnav-arm PRIVATE ${_cli}/include ${_cli}/src ${_maps}/include ${_maps}/src)
+target_link_libraries(fastnav-arm PRIVATE
+  fastnav::navigator fastnav::pioneer fastnav::posix fastnav::hal fastnav::core
+  CLI11::CLI11 nlohmann_json::nlohmann_json fastnav_warnings)
+
+# Under qemu-user (a cross build) or natively (an Arm machine): fastnav-arm against the host
+# simulator over TCP and a pty, with the host tool's own end-to-end checks. The simulator is a
+# host program: -DFASTNAV_ROBOT_SIM=<host build>/bin/fastnav-robot-sim.
+set(FASTNAV_ROBOT_SIM "" CACHE FILEPATH "fastnav-robot-sim built for this machine, for fastnav-arm's end-to-end tests")
+if(FASTNAV_BUILD_TESTS AND FASTNAV_ROBOT_SIM)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  # check_probe.py runs one executable: a wrapper that starts fastnav-arm through the emulator.
+  set(_wrapper ${CMAKE_CURRENT_BINARY_DIR}/fastnav-arm-run)
+  if(CMAKE_CROSSCOMPILING_EMULATOR)
+    list(JOIN CMAKE_CROSSCOMPILING_EMULATOR "\" \"" _emulator)
+    set(_emulator "\"${_emulator}\" ")
+  else()
+    set(_emulator "")
+  endif()
+  file(GENERATE OUTPUT ${_wrapper} CONTENT "#!/bin/sh\nexec ${_emulator}\"$<TARGET_FILE:fastnav-arm>\" \"$@\"\n"
+       FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+  set(_check ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/integration/check_probe.py ${_wrapper} ${FASTNAV_ROBOT_SIM})
+  set(_arch ${CMAKE_SYSTEM_PROCESSOR})
+  add_test(NAME "linux_arm (${_arch}): probe --drive against fastnav-robot-sim over TCP" COMMAND ${_check} tcp)
+  add_test(NAME "linux_arm (${_arch}): probe --drive against fastnav-robot-sim over a pty" COMMAND ${_check} pty)
+  add_test(NAME "linux_arm (${_arch}): a refused connection exits 1 with the reason" COMMAND ${_check} refused)
+  add_test(NAME "linux_arm (${_arch}): malformed robot addresses exit 2" COMMAND ${_check} bad-address)
+  add_test(NAME "linux_arm (${_arch}): run drives fastnav-robot-sim round an unknown box over TCP" COMMAND ${_check} run-tcp)
+  add_test(NAME "linux_arm (${_arch}): run drives fastnav-robot-sim round an unknown box over a pty" COMMAND ${_check} run-pty)
+  set_tests_properties(
+    "linux_arm (${_arch}): probe --drive against fastnav-robot-sim over TCP"
+    "linux_arm (${_arch}): probe --drive against fastnav-robot-sim over a pty"
+    "linux_arm (${_arch}): run drives fastnav-robot-sim round an unknown box over TCP"
+    "linux_arm (${_arch}): run drives fastnav-robot-sim round an unknown box over a pty"
+    PROPERTIES TIMEOUT 400 RUN_SERIAL TRUE)
+endif()

@@ -1,0 +1,8 @@
+# map_saver output
+image: map.pgm
+resolution: 0.050000
+origin: [-51.224998, -51.224998, 0.000000]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196
+saved_by: map_saver

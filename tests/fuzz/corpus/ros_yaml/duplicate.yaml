@@ -1,0 +1,3 @@
+image: map.pgm
+image: other.pgm
+resolution: .inf

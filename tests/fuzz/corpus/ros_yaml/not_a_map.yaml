@@ -1,0 +1,4 @@
+- image
+- resolution
+---
+image: x

@@ -1,0 +1,2 @@
+image: [unclosed
+resolution: 0.05
