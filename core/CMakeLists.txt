@@ -7,7 +7,8 @@ add_library(fastnav_core STATIC
   src/costmap.cpp
   src/follower.cpp
   src/action_limiter.cpp
-  src/dstar_lite.cpp)
+  src/dstar_lite.cpp
+  src/swept_disc.cpp)
 add_library(fastnav::core ALIAS fastnav_core)
 target_include_directories(fastnav_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_options(fastnav_core PRIVATE -fno-exceptions -fno-rtti)

@@ -8,7 +8,8 @@ add_executable(core_tests
   test_costmap.cpp
   test_follower.cpp
   test_limiter.cpp
-  test_dstar_lite.cpp)
+  test_dstar_lite.cpp
+  test_swept_disc.cpp)
 target_link_libraries(core_tests PRIVATE fastnav_test_main fastnav::core Catch2::Catch2 fastnav_warnings)
 catch_discover_tests(core_tests TEST_PREFIX "core: ")
 

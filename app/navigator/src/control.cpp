@@ -43,7 +43,7 @@ void Control::reset_path() { progress_ = 0; }
 Command Control::follow(const core::Pose2& pose, std::span<const core::Vec2> path, const hal::RobotState& state,
                         float dt_s) {
   const core::Velocity current{0.5F * (state.left_wheel_mps + state.right_wheel_mps),
-                               (state.right_wheel_mps - state.left_wheel_mps) / (2.0F / 5.6F)};
+                               (state.right_wheel_mps - state.left_wheel_mps) / kWheelTrackM};
   const core::FollowResult r = core::follow_path(pose, path, progress_, current, dt_s, follower_params(profile_));
   progress_ = r.progress;
   return Command{r.command.v_mps, r.command.w_radps, r.arrived(), r.distance_to_goal_m};

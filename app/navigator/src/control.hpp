@@ -9,6 +9,10 @@
 
 namespace fastnav::nav::detail {
 
+/// Pioneer 2DX wheel track as ARCOS reports speeds: turn rate = (right - left) / track
+/// (p2dx.p DiffConvFactor 0.0056 per mm: 2 / 5.6 m).
+inline constexpr float kWheelTrackM = 2.0F / 5.6F;
+
 struct Command {
   float v_mps = 0.0F;
   float w_radps = 0.0F;

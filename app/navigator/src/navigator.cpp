@@ -12,6 +12,7 @@
 #include "fastnav/core/planner.hpp"
 #include "fastnav/core/replanner.hpp"
 #include "fastnav/core/sonar.hpp"
+#include "fastnav/core/swept_disc.hpp"
 #include "planners.hpp"
 
 namespace fastnav::nav {
@@ -35,6 +36,10 @@ namespace {
 constexpr std::int32_t kMaxSide = 1024;
 constexpr hal::Micros kPollWait = 250 * hal::kMicrosPerMilli;  // 2.5 SIP periods
 constexpr float kRobotRadius = 0.25F;
+constexpr float kRetraceToleranceM = 0.03F;  // a backup keeps this close to where the robot has been
+constexpr float kMinBackupM = 0.1F;          // a shorter backup is not worth it
+constexpr std::size_t kMaxDoubtZones = 8;  // places a closer look forgets along the known way
+constexpr float kNoRange = 1e30F;            // in_doubt() for a place, not an echo
 constexpr float kRecoveryTurnRate = core::deg_to_rad(60.0F);
 
 using Clock = std::chrono::steady_clock;
@@ -48,6 +53,13 @@ core::Pose2 relative_to(const core::Pose2& origin, const core::Pose2& pose) {
   const float c = std::cos(origin.heading), s = std::sin(origin.heading);
   return core::Pose2{core::Vec2{c * d.x() + s * d.y(), -s * d.x() + c * d.y()},
                      core::wrap_angle(pose.heading - origin.heading)};
+}
+
+float distance_to_segment(const core::Vec2& p, const core::Vec2& a, const core::Vec2& b) {
+  const core::Vec2 ab = b - a;
+  const float len2 = ab.squaredNorm();
+  const float t = len2 > 0.0F ? std::clamp((p - a).dot(ab) / len2, 0.0F, 1.0F) : 0.0F;
+  return (a + t * ab - p).norm();
 }
 
 enum class RecoveryStep : std::uint8_t { backup, rotate, done };
@@ -97,10 +109,19 @@ class NavigatorImpl {
   core::Pose2 recovery_from_{};
   float turned_ = 0.0F, last_heading_ = 0.0F;
   hal::Micros recovery_step_since_ = 0;
+  float backup_m_ = 0.0F;  ///< how far this recovery backs up: at most what safe_backup_m() allows
   bool no_path_recovered_ = false;
   std::vector<core::CellXY> kept_path_;
   std::vector<core::CellXY> contacts_;  ///< cells a bumper found occupied
   int look_closer_count_ = 0;
+  /// Where a closer look forgot what was sensed: there only near echoes may mark again, so a
+  /// far, oblique echo (a door frame seen from across the room) cannot close the way before
+  /// the robot has come to look. At most the way's first blocked cell and the goal.
+  struct DoubtZone {
+    core::Vec2 centre;
+    float radius_m;
+  };
+  std::vector<DoubtZone> doubt_zones_;
   std::unique_ptr<core::Costmap<kMaxSide, kMaxSide>> known_costmap_;  ///< the map alone, inflated
   NavState ending_ = NavState::idle;    ///< a terminal state waiting for the robot to stop
   hal::Micros ending_since_ = 0;
@@ -116,7 +137,18 @@ class NavigatorImpl {
   void start_recovery(RecoveryKind kind, const char* why);
   bool look_closer(core::CellXY start);
   void forget_around(const core::Vec2& centre, float radius_m);
+  /// An echo at `point` from `range_m` away falls in a doubt zone and is too far to mark there.
+  bool in_doubt(const core::Vec2& point, float range_m) const;
   void recover();
+  float safe_backup_m() const;
+  /// `v` capped by the collision monitor (when the profile has it on), keeping its sign.
+  struct Motion {
+    float v_mps, w_radps;
+  };
+  /// (v, w) as the collision monitor lets it through (when the profile has it on): the speed
+  /// capped so the disc stops before any lethal cell on its arc, the turn kept unless it
+  /// swings the present motion into one. O(arc samples x window cells).
+  Motion monitored(float v, float w) const;
   void finish(NavState s, std::string reason);
   bool path_blocked() const;
   bool changes_touch_path(const core::CellSpan& changes) const;
@@ -169,6 +201,7 @@ std::string NavigatorImpl::start(const NavigatorSetup& setup) {
   no_path_recovered_ = false;
   contacts_.clear();
   look_closer_count_ = 0;
+  doubt_zones_.clear();
   known_costmap_.reset();
   ending_ = NavState::idle;
   last_ok_poll_ = Clock::now();
@@ -214,7 +247,7 @@ void NavigatorImpl::sense() {
       const core::Vec2 point = sensor.position + sample.range_m * core::direction(sensor.heading);
       // Beyond the decision distance an echo is not acted on: it only clears the way to it
       // (a no-echo reading whose range ends just before the echo).
-      if ((point - pose_.position).norm() > kRobotRadius + p.decision_distance_m) {
+      if ((point - pose_.position).norm() > kRobotRadius + p.decision_distance_m || in_doubt(point, sample.range_m)) {
         reading.echo = false;
         cone.max_range_m = std::max(0.0F, sample.range_m - setup_.frame.resolution_m);
       }
@@ -379,6 +412,13 @@ void NavigatorImpl::forget_around(const core::Vec2& centre, float radius_m) {
   (void)fold(occ);
 }
 
+bool NavigatorImpl::in_doubt(const core::Vec2& point, float range_m) const {
+  if (range_m <= setup_.profile.closer_look_range_m) return false;
+  return std::any_of(doubt_zones_.begin(), doubt_zones_.end(), [&](const DoubtZone& z) {
+    return (point - z.centre).squaredNorm() <= z.radius_m * z.radius_m;
+  });
+}
+
 // No path in the sensed map. If the known map alone has one, only sensed obstacles block it,
 // and a sonar map can close a way the world leaves open: forget what was sensed where the way
 // is first blocked (and at the goal, if that is blocked), drive there and look again. A
@@ -398,15 +438,18 @@ bool NavigatorImpl::look_closer(core::CellXY start) {
   if (r.status != core::PlanStatus::found) return false;  // the known map itself has no way
   const core::GridView sensed = maps_->costmap.view();
   bool cleared = false;
-  for (std::uint32_t i = 0; i < span.size; ++i) {
-    if (sensed.at(span.data[i]) >= core::cost::inscribed) {
-      forget_around(setup_.frame.center_of(span.data[i]), setup_.profile.clear_radius_m);
-      cleared = true;
-      break;
-    }
+  doubt_zones_.clear();
+  const float radius = setup_.profile.clear_radius_m;
+  for (std::uint32_t i = 0; i < span.size && doubt_zones_.size() < kMaxDoubtZones; ++i) {
+    const core::Vec2 at = setup_.frame.center_of(span.data[i]);
+    if (sensed.at(span.data[i]) < core::cost::inscribed || in_doubt(at, kNoRange)) continue;
+    forget_around(at, radius);
+    doubt_zones_.push_back({at, radius});
+    cleared = true;
   }
   if (sensed.at(goal_cell_) >= core::cost::inscribed) {
     forget_around(setup_.goal, setup_.profile.clear_radius_m);
+    doubt_zones_.push_back({setup_.goal, setup_.profile.clear_radius_m});
     cleared = true;
   }
   if (!cleared) return false;
@@ -428,7 +471,11 @@ void NavigatorImpl::start_recovery(RecoveryKind kind, const char* why) {
   trace("recover: %s (%d since progress)", why, recoveries_since_progress_);
   recovery_kind_ = kind;
   recovery_from_ = pose_;
-  recovery_step_ = kind == RecoveryKind::no_path ? RecoveryStep::rotate : RecoveryStep::backup;
+  // The rear has no sonars: back up only over ground the robot has just covered.
+  backup_m_ = kind == RecoveryKind::no_path ? 0.0F : safe_backup_m();
+  if (backup_m_ >= kMinBackupM) trace("recover: back up %.2f m over covered ground", static_cast<double>(backup_m_));
+  if (backup_m_ >= kMinBackupM) recovery_step_ = RecoveryStep::backup;
+  else recovery_step_ = kind == RecoveryKind::contact ? RecoveryStep::done : RecoveryStep::rotate;
   recovery_step_since_ = now();
   turned_ = 0.0F;
   last_heading_ = pose_.heading;
@@ -441,21 +488,71 @@ void NavigatorImpl::start_recovery(RecoveryKind kind, const char* why) {
   report_.state = NavState::recover;
 }
 
+float NavigatorImpl::safe_backup_m() const {
+  const core::Vec2 back = -core::direction(pose_.heading);
+  const core::GridView view = maps_->costmap.view();
+  const float step = setup_.frame.resolution_m * 0.5F;
+  float safe = 0.0F;
+  for (float d = step; d <= setup_.profile.backup_distance_m + 1e-4F; d += step) {
+    const core::Vec2 at = pose_.position + d * back;
+    if (view.at(setup_.frame.cell_of(at)) >= core::cost::inscribed) break;
+    bool travelled = false;
+    for (std::size_t i = 1; i < report_.trajectory.size() && !travelled; ++i)
+      travelled = distance_to_segment(at, report_.trajectory[i - 1], report_.trajectory[i]) <= kRetraceToleranceM;
+    if (!travelled) break;
+    safe = d;
+  }
+  return safe;
+}
+
+NavigatorImpl::Motion NavigatorImpl::monitored(float v, float w) const {
+  const Profile& p = setup_.profile;
+  if (!p.collision_monitor) return {v, w};
+  core::SweptDiscParams params;
+  params.robot_radius_m = kRobotRadius;
+  params.margin_m = p.monitor_margin_m;
+  params.decel_mps2 = p.accel_mps2;
+  // The wheels still carry the speed they have: a new turn rate swings that motion, so the
+  // arc is checked at the larger of the wanted and the present speed.
+  const float v_now = 0.5F * (state_.left_wheel_mps + state_.right_wheel_mps);
+  const float v_check = std::fabs(v_now) > std::fabs(v) ? v_now : v;
+  const core::GridView view = maps_->costmap.view();
+  auto free_with = [&](float turn) { return core::free_travel_m(view, setup_.frame, pose_, v_check, turn, params); };
+  Motion out{v, w};
+  float free = free_with(w);
+  // Braking from the present speed needs this much room: if the wanted turn leaves less, keep
+  // the turn that leaves the most (straight on, or the present turn rate).
+  const float braking = std::fabs(v_now) * params.latency_s + v_now * v_now / (2.0F * params.decel_mps2);
+  if (free < braking + params.step_m) {
+    const float w_now = (state_.right_wheel_mps - state_.left_wheel_mps) / detail::kWheelTrackM;
+    for (const float turn : {w_now, 0.0F, 0.5F * w}) {
+      const float f = free_with(turn);
+      if (f > free) {
+        free = f;
+        out.w_radps = turn;
+      }
+    }
+  }
+  const float cap = core::stoppable_speed(free, params);
+  out.v_mps = v >= 0.0F ? std::min(v, cap) : std::max(v, -cap);
+  return out;
+}
+
 void NavigatorImpl::recover() {
   const Profile& p = setup_.profile;
   const float elapsed = static_cast<float>(now() - recovery_step_since_) / 1e6F;
   switch (recovery_step_) {
     case RecoveryStep::backup: {
       const float backed = (pose_.position - recovery_from_.position).norm();
-      if (backed >= p.backup_distance_m || state_.rear_bumpers != 0 ||
-          elapsed > 2.0F * p.backup_distance_m / p.backup_speed_mps + 1.0F) {
+      if (backed >= backup_m_ || state_.rear_bumpers != 0 || elapsed > 2.0F * backup_m_ / p.backup_speed_mps + 1.0F) {
         command(0.0F, 0.0F);
         recovery_step_ = recovery_kind_ == RecoveryKind::contact ? RecoveryStep::done : RecoveryStep::rotate;
         recovery_step_since_ = now();
         turned_ = 0.0F;
         last_heading_ = pose_.heading;
       } else {
-        command(-p.backup_speed_mps, 0.0F);
+        const Motion m = monitored(-p.backup_speed_mps, 0.0F);
+        command(m.v_mps, m.w_radps);
       }
       break;
     }
@@ -505,7 +602,8 @@ void NavigatorImpl::follow() {
     return;
   }
   const detail::Command limited = control_->limit(wanted, state_, now(), d);
-  command(limited.v_mps, limited.w_radps);
+  const Motion m = monitored(limited.v_mps, limited.w_radps);
+  command(m.v_mps, m.w_radps);
 }
 
 NavState NavigatorImpl::step() {

@@ -79,6 +79,8 @@ const std::map<std::string, Setter>& setters() {
       {"goal_tolerance_m", real(&Profile::goal_tolerance_m, 0.01, 2.0)},
       {"action_limiters", flag(&Profile::action_limiters)},
       {"avoid_front", flag(&Profile::avoid_front)},
+      {"collision_monitor", flag(&Profile::collision_monitor)},
+      {"monitor_margin_m", real(&Profile::monitor_margin_m, 0.0, 1.0)},
       {"stop_distance_m", real(&Profile::stop_distance_m, 0.0, 5.0)},
       {"slow_distance_m", real(&Profile::slow_distance_m, 0.0, 10.0)},
       {"slow_speed_mps", real(&Profile::slow_speed_mps, 0.0, 2.2)},
@@ -91,6 +93,7 @@ const std::map<std::string, Setter>& setters() {
       {"clear_radius_m", real(&Profile::clear_radius_m, 0.0, 5.0)},
       {"max_recoveries", integer(&Profile::max_recoveries, 0, 100)},
       {"max_closer_looks", integer(&Profile::max_closer_looks, 0, 100)},
+      {"closer_look_range_m", real(&Profile::closer_look_range_m, 0.0, 10.0)},
       {"progress_timeout_s", real(&Profile::progress_timeout_s, 1.0, 3600.0)},
       {"progress_m", real(&Profile::progress_m, 0.01, 10.0)},
       {"max_time_s", real(&Profile::max_time_s, 1.0, 86400.0)},
@@ -108,6 +111,7 @@ std::optional<Profile> named_profile(const std::string& name) {
     p.name = "m1";
     p.decision_distance_m = 0.05F;
     p.action_limiters = false;
+    p.collision_monitor = false;
     p.incremental_planner = false;
     p.max_closer_looks = 0;
     return p;
@@ -116,6 +120,7 @@ std::optional<Profile> named_profile(const std::string& name) {
     p.name = "m2";
     p.decision_distance_m = 0.225F;
     p.action_limiters = true;
+    p.collision_monitor = false;  // the paper's limiters only
     p.incremental_planner = false;
     p.max_closer_looks = 0;
     return p;

@@ -105,6 +105,23 @@ TEST_CASE("navigator: M1 sees late, touches, recovers and still arrives") {
   CHECK(r.distance_to(goal) < r.profile.goal_tolerance_m + 0.05F);
 }
 
+TEST_CASE("navigator: after a contact it backs up only over ground it has covered (the rear has no sonars)") {
+  Run r("m1");  // no limiters and no monitor: M1 drives into the box in front
+  box(r.world, 1.40F, 2.6F, 1.80F, 3.4F);    // 0.15 m in front of the robot's front edge
+  box(r.world, 0.30F, 2.85F, 0.68F, 3.15F);  // 0.07 m behind its back edge, unseen
+  (void)r.go({{1.0F, 3.0F}, 0.0F}, {4.0F, 3.0F});
+  INFO(r.log);
+  REQUIRE(r.log.find("recover: stalled against an obstacle") != std::string::npos);
+  const std::vector<core::Vec2>& t = r.navigator->report().trajectory;
+  REQUIRE(t.size() > 35);
+  // The contact comes at x = 1.15 after 1 s, the backup is over by 3.5 s. A full 0.3 m backup
+  // would put the back edge into the box behind; over covered ground it ends near the start.
+  float min_x = 1e9F;
+  for (std::size_t i = 0; i < 35; ++i) min_x = std::min(min_x, t[i].x());
+  CHECK(min_x > 0.68F + 0.25F);
+  CHECK(min_x >= 1.0F - 0.03F);
+}
+
 namespace {
 /// A robot whose link fails after a few states.
 class FailingBase final : public hal::RobotBase {

@@ -12,6 +12,7 @@ namespace {
 
 constexpr float kClearanceM = 0.35F;
 constexpr float kPassableRadiusM = 0.40F;  // gaps boxes leave on a reachable way: 0.8 m at least
+constexpr float kNearEndpointM = 0.5F;    // where a start or goal near a wall relaxes that margin
 constexpr float kMinSeparationM = 3.0F;
 constexpr int kBoxAttempts = 400;
 constexpr int kPointAttempts = 2000;
@@ -197,11 +198,13 @@ Scenario random_scenario(std::uint64_t seed) {
   l.goal = draw_point(d, truth, p.goal_region, &l.start.position);
 
   TruthPlanner planner;
-  // The margin applies where the known layout allows it (a start or goal may stand nearer a
-  // wall than kPassableRadiusM); elsewhere boxes only must not cut the way.
-  const float keep_radius = planner.plan(truth.view(), frame, l.start.position, l.goal, kPassableRadiusM).reachable
-                                ? kPassableRadiusM
-                                : kRobotRadiusM;
+  // A start or goal may stand nearer a wall than kPassableRadiusM: the margin is asked for
+  // everywhere else. Should the known layout itself not allow it, boxes only must not cut the way.
+  auto keeps_margin = [&] {
+    return planner.plan_with_margin(truth.view(), frame, l.start.position, l.goal, kRobotRadiusM, kPassableRadiusM,
+                                    kNearEndpointM).reachable;
+  };
+  const bool margin_possible = keeps_margin();
   const std::int32_t wanted = d.between(2, 6);
   for (int attempt = 0; attempt < kBoxAttempts && static_cast<std::int32_t>(l.unknown.size()) < wanted; ++attempt) {
     const Box b = draw_box(d, l.start.position, l.goal, known->width(), known->height());
@@ -212,8 +215,8 @@ Scenario random_scenario(std::uint64_t seed) {
     // narrow it below what sonars can map as passable (a robot of 0.25 m radius in a gap the
     // sonar cones cannot resolve is a coin toss, not a test): the way stays open for a disc
     // of kPassableRadiusM.
-    const bool keeps_way =
-        p.walled_off || planner.plan(truth.view(), frame, l.start.position, l.goal, keep_radius).reachable;
+    const bool keeps_way = p.walled_off || (margin_possible ? keeps_margin()
+                                                            : planner.plan(truth.view(), frame, l.start.position, l.goal).reachable);
     if (clear && keeps_way) {
       l.unknown.push_back(b);
     } else {

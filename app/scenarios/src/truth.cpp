@@ -31,6 +31,7 @@ void inflate(const core::GridView& in, const core::GridFrame& frame, float radiu
 struct TruthPlanner::Storage {
   core::FastAStar<host_sim::kMaxWorldSide, host_sim::kMaxWorldSide> planner;
   host_sim::WorldGrid inflated;
+  host_sim::WorldGrid wide;  ///< plan_with_margin's grid inflated by the margin
   // Long enough for any path a scenario has; a longer one still reports that it exists.
   std::vector<core::CellXY> path = std::vector<core::CellXY>(1U << 18);
 };
@@ -41,6 +42,10 @@ TruthPlanner::~TruthPlanner() = default;
 TruthPath TruthPlanner::plan(const core::GridView& world, const core::GridFrame& frame, const core::Vec2& start,
                              const core::Vec2& goal, float radius_m) {
   inflate(world, frame, radius_m, storage_->inflated);
+  return search(frame, start, goal);
+}
+
+TruthPath TruthPlanner::search(const core::GridFrame& frame, const core::Vec2& start, const core::Vec2& goal) {
   core::PlanOptions options;
   options.connectivity = core::Connectivity::eight;
   options.heuristic = core::Heuristic::octile;
@@ -54,6 +59,21 @@ TruthPath TruthPlanner::plan(const core::GridView& world, const core::GridFrame&
   out.reachable = r.status == core::PlanStatus::found || r.status == core::PlanStatus::path_buffer_too_small;
   if (out.reachable) out.length_m = r.cost() * static_cast<double>(frame.resolution_m);
   return out;
+}
+
+TruthPath TruthPlanner::plan_with_margin(const core::GridView& world, const core::GridFrame& frame,
+                                         const core::Vec2& start, const core::Vec2& goal, float radius_m,
+                                         float margin_radius_m, float near_m) {
+  inflate(world, frame, margin_radius_m, storage_->wide);
+  inflate(world, frame, radius_m, storage_->inflated);
+  host_sim::WorldGrid& grid = storage_->inflated;
+  for (std::int32_t y = 0; y < grid.height(); ++y) {
+    for (std::int32_t x = 0; x < grid.width(); ++x) {
+      const core::Vec2 c = frame.center_of({x, y});
+      if ((c - start).norm() > near_m && (c - goal).norm() > near_m) grid.set({x, y}, storage_->wide.view().at({x, y}));
+    }
+  }
+  return search(frame, start, goal);
 }
 
 TruthPath plan_in_truth(const core::GridView& world, const core::GridFrame& frame, const core::Vec2& start,

@@ -58,6 +58,11 @@ struct Profile {
   /// +-70 degree fan. Off by default: it fights the planner's paths, which pass obstacles at
   /// the inflation distance, and stalls the robot beside them.
   bool avoid_front = false;
+  /// A collision monitor on the costmap: the speed is capped so the robot's disc stops before
+  /// any lethal cell along the commanded arc (forward and backing up). The front sonars cannot
+  /// see a corner the arc swings into or an obstacle beside the robot; the costmap remembers them.
+  bool collision_monitor = true;
+  float monitor_margin_m = 0.03F;  ///< kept between the disc and a lethal cell
   float stop_distance_m = 0.25F;
   float slow_distance_m = 1.0F;
   float slow_speed_mps = 0.2F;
@@ -73,6 +78,8 @@ struct Profile {
   /// When only sensed obstacles close the known map's way: forget them there and go closer
   /// to look again, at most this many times before "unreachable".
   int max_closer_looks = 3;
+  /// After a closer look, echoes only from this near may mark the forgotten places again.
+  float closer_look_range_m = 1.0F;
   float progress_timeout_s = 15.0F;    ///< no progress toward the goal for this long: recover
   float progress_m = 0.2F;             ///< what counts as progress
   // --- run ---

@@ -38,7 +38,14 @@ class TruthPlanner {
   TruthPath plan(const core::GridView& world, const core::GridFrame& frame, const core::Vec2& start,
                  const core::Vec2& goal, float radius_m = kRobotRadiusM);
 
+  /// Whether a disc of `margin_radius_m` gets through everywhere except within `near_m` of the
+  /// start and the goal, where a disc of `radius_m` is enough (a start or goal may stand nearer
+  /// a wall than the margin). O(cells * (margin / res)^2) plus one A* search.
+  TruthPath plan_with_margin(const core::GridView& world, const core::GridFrame& frame, const core::Vec2& start,
+                             const core::Vec2& goal, float radius_m, float margin_radius_m, float near_m);
+
  private:
+  TruthPath search(const core::GridFrame& frame, const core::Vec2& start, const core::Vec2& goal);
   struct Storage;
   std::unique_ptr<Storage> storage_;
 };
