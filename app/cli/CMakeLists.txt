@@ -14,6 +14,7 @@ add_library(fastnav_cli STATIC
   src/cmd_replan_bench.cpp
   src/cmd_sim.cpp
   src/cmd_run.cpp
+  src/profile_overrides.cpp
   src/sim_run.cpp)
 add_library(fastnav::cli ALIAS fastnav_cli)
 target_include_directories(fastnav_cli PUBLIC include PRIVATE src)

@@ -151,6 +151,26 @@ def main():
             print(j)
         finally:
             sim.stop()
+    elif case == "run-bad-config":
+        # A bad profile is refused before any connection is tried (the address refuses anyway).
+        with tempfile.TemporaryDirectory() as d:
+            known = os.path.join(d, "known.map")
+            write_map(known, 20, 20, [])
+            cases = [("{not json", "not a readable JSON object"), ('{"warp": 1}', "unknown parameter 'warp'"),
+                     ('{"max_speed_mps": 99}', "max_speed_mps")]
+            for text, words in cases:
+                config = os.path.join(d, "profile.json")
+                with open(config, "w") as f:
+                    f.write(text)
+                p = subprocess.run([fastnav, "run", "--robot", "tcp:127.0.0.1:1", "--map", known, "--start", "0.5,0.5,0",
+                                    "--goal", "1.5,1.5", "--config", config], capture_output=True, text=True, timeout=30)
+                if p.returncode != 2 or "--config" not in p.stderr or words not in p.stderr:
+                    fail(f"--config {text!r} must exit 2 naming '{words}'", p)
+            p = subprocess.run([fastnav, "run", "--robot", "tcp:127.0.0.1:1", "--map", known, "--start", "0.5,0.5,0",
+                                "--goal", "1.5,1.5", "--config", os.path.join(d, "missing.json")],
+                               capture_output=True, text=True, timeout=30)
+            if p.returncode != 2 or "--config" not in p.stderr:
+                fail("a missing --config file must exit 2", p)
     elif case in ("run-tcp", "run-pty"):
         check_run(fastnav, robot_sim, case[4:])
     else:
@@ -179,6 +199,9 @@ def check_run(fastnav, robot_sim, link):
         known, world = os.path.join(d, "known.map"), os.path.join(d, "world.map")
         write_map(known, 80, 60, [])
         write_map(world, 80, 60, [(35, 26, 42, 33)])  # a 0.8 m box across the straight way
+        config = os.path.join(d, "profile.json")
+        with open(config, "w") as f:
+            json.dump({"max_speed_mps": 0.35, "collision_monitor": "on"}, f)
         args = ["--world", world, "--start", "1.0,3.0,0", "--realtime-factor", "4", "--quiet"]
         if link == "tcp":
             sim = RobotSim(robot_sim, "--tcp", "127.0.0.1:0", *args)
@@ -188,7 +211,8 @@ def check_run(fastnav, robot_sim, link):
             robot = "serial:" + os.path.join(d, "link")
         try:
             p = subprocess.run([fastnav, "run", "--robot", robot, "--map", known, "--start", "1.0,3.0,0",
-                                "--goal", "7.0,3.0", "--json"], capture_output=True, text=True, timeout=300)
+                                "--goal", "7.0,3.0", "--config", config, "--json"],
+                               capture_output=True, text=True, timeout=300)
         finally:
             sim.stop()
         out = sim.proc.stdout.read()

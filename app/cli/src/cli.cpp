@@ -160,6 +160,7 @@ int run(int argc, char** argv, const Platform& platform) {
   ru->add_option("--start", start_text, "x,y,heading: metres, metres, degrees")->required()->option_text("X,Y,DEG");
   ru->add_option("--goal", goal_text, "x,y in metres")->required()->option_text("X,Y");
   ru->add_option("--mode", run_args.mode, "m1, m2 or fastnav (default)")->check(CLI::IsMember({"m1", "m2", "fastnav"}));
+  ru->add_option("--config", run_args.config, "a JSON object of profile parameters")->option_text("FILE");
   ru->add_option("--set", run_args.set, "override a profile parameter, KEY=VALUE (repeatable)")->option_text("KEY=VALUE");
   ru->add_flag("--json", run_args.json, "print one JSON object");
   ru->add_flag("--trace", run_args.trace, "print the controller's events to stderr");

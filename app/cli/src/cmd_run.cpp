@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "commands.hpp"
+#include "profile_overrides.hpp"
 #include "fastnav/maps/movingai.hpp"
 #include "fastnav/navigator/navigator.hpp"
 #include "stats.hpp"
@@ -21,14 +22,9 @@ int run_command(const RunArgs& a, const Platform& platform) {
     std::fprintf(stderr, "fastnav run: unknown mode '%s' (m1, m2, fastnav)\n", a.mode.c_str());
     return 2;
   }
-  for (const std::string& kv : a.set) {
-    const auto eq = kv.find('=');
-    const std::string error = eq == std::string::npos ? "expected KEY=VALUE, got '" + kv + "'"
-                                                      : nav::set_parameter(*profile, kv.substr(0, eq), kv.substr(eq + 1));
-    if (!error.empty()) {
-      std::fprintf(stderr, "fastnav run: --set: %s\n", error.c_str());
-      return 2;
-    }
+  if (const std::string error = apply_profile_overrides(*profile, a.config, a.set); !error.empty()) {
+    std::fprintf(stderr, "fastnav run: %s\n", error.c_str());
+    return 2;
   }
   const auto map = maps::load_movingai_map(a.map);
   if (!map) {

@@ -3,11 +3,11 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
-#include <fstream>
 #include <memory>
 #include <sstream>
 
 #include "commands.hpp"
+#include "profile_overrides.hpp"
 #include "fastnav/render/run_picture.hpp"
 #include "sim_run.hpp"
 #include "stats.hpp"
@@ -63,27 +63,6 @@ std::string draw(const std::string& path, const scenarios::Scenario& s, const Si
   return render::write_png(path, picture);
 }
 
-/// The config file's parameters, then the --set ones, onto `p`; the error names the culprit.
-std::string apply_overrides(nav::Profile& p, const SimArgs& a) {
-  if (!a.config.empty()) {
-    std::ifstream in(a.config);
-    nlohmann::json config = nlohmann::json::parse(in, nullptr, false);
-    if (!in || config.is_discarded() || !config.is_object()) return "--config " + a.config + ": not a readable JSON object";
-    for (const auto& [key, value] : config.items()) {
-      const std::string text = value.is_string() ? value.get<std::string>() : value.dump();
-      const std::string error = nav::set_parameter(p, key, text);
-      if (!error.empty()) return "--config " + a.config + ": " + error;
-    }
-  }
-  for (const std::string& kv : a.set) {
-    const auto eq = kv.find('=');
-    if (eq == std::string::npos) return "--set: expected KEY=VALUE, got '" + kv + "'";
-    const std::string error = nav::set_parameter(p, kv.substr(0, eq), kv.substr(eq + 1));
-    if (!error.empty()) return "--set: " + error;
-  }
-  return {};
-}
-
 }  // namespace
 
 int sim_command(const SimArgs& a, const Platform& platform) {
@@ -92,7 +71,7 @@ int sim_command(const SimArgs& a, const Platform& platform) {
     std::fprintf(stderr, "fastnav sim: unknown mode '%s' (m1, m2, fastnav)\n", a.mode.c_str());
     return 2;
   }
-  if (const std::string error = apply_overrides(*profile, a); !error.empty()) {
+  if (const std::string error = apply_profile_overrides(*profile, a.config, a.set); !error.empty()) {
     std::fprintf(stderr, "fastnav sim: %s\n", error.c_str());
     return 2;
   }
@@ -116,7 +95,7 @@ int sim_command(const SimArgs& a, const Platform& platform) {
     for (const Row& r : rows) {
       ++index;
       nav::Profile p = *nav::named_profile(r.mode);
-      (void)apply_overrides(p, a);  // checked above on the default profile
+      (void)apply_profile_overrides(p, a.config, a.set);  // checked above on the default profile
       const scenarios::Scenario s = scenarios::paper_room(r.obstacles);
       std::unique_ptr<nav::Navigator> kept;
       const SimOutcome o = run_scenario(platform, s, SimRunOptions{p, a.seed, a.trace}, &kept);

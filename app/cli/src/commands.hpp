@@ -79,7 +79,8 @@ struct RunArgs {
   double start_x = 0, start_y = 0, start_heading_deg = 0;
   double goal_x = 0, goal_y = 0;
   std::string mode = "fastnav";
-  std::vector<std::string> set;
+  std::string config;            ///< a JSON object of profile parameters
+  std::vector<std::string> set;  ///< KEY=VALUE profile overrides, after the config file
   bool json = false;
   bool trace = false;
 };
