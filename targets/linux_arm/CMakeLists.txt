@@ -25,6 +25,7 @@ add_executable(fastnav-arm
   main.cpp
   ${_cli}/src/cmd_run.cpp
   ${_cli}/src/cmd_probe.cpp
+  ${_cli}/src/profile_overrides.cpp
   ${_cli}/src/stats.cpp
   ${_maps}/src/movingai.cpp)
 target_include_directories(fastnav-arm PRIVATE ${_cli}/include ${_cli}/src ${_maps}/include ${_maps}/src)

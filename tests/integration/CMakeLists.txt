@@ -24,6 +24,7 @@ if(EXISTS ${FASTNAV_SHARED_DIR}/movingai/arena.map)
 endif()
 add_test(NAME "run: fastnav run drives fastnav-robot-sim round an unknown box over TCP" COMMAND ${check_probe} run-tcp)
 add_test(NAME "run: fastnav run drives fastnav-robot-sim round an unknown box over a pty" COMMAND ${check_probe} run-pty)
+add_test(NAME "run: a bad --config is refused with the reason, before connecting" COMMAND ${check_probe} run-bad-config)
 
 # --- The host bridge (issue #7) ---------------------------------------------------------
 # On the host (no AF_CAN): a Pioneer session through two bridges over the UDP stand-in for
