@@ -56,7 +56,10 @@ class CompactCostmapBase {
   std::size_t flat(CellXY c) const noexcept {
     return static_cast<std::size_t>(c.y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(c.x);
   }
-  bool sensed(std::size_t i) const noexcept { return (sensed_[i >> 3] >> (i & 7U)) & 1U; }
+  bool sensed(std::size_t i) const noexcept {
+    const unsigned byte = sensed_[i >> 3];
+    return ((byte >> static_cast<unsigned>(i & 7U)) & 1U) != 0U;
+  }
   void set_sensed(std::size_t i, bool on) noexcept;
   bool obstacle(CellXY c) const noexcept { return known_.at(c) == cost::lethal || sensed(flat(c)); }
   Cost cost_of(CellXY c) const noexcept;
