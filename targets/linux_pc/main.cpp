@@ -337,7 +337,7 @@ class HostBridge final : public fastnav::cli::BridgeSession {
 
 /// The bridge's telemetry output from its address.
 bool make_telemetry_output(const std::string& text, fastnav::bridge::TelemetryOutput& out, std::string& error,
-                           bool& bad_address) {
+                           bool& bad_address, const char* who = "fastnav bridge") {
   using namespace fastnav;
   auto parsed = bridge::parse_telemetry_endpoint(text, false);
   if (!parsed) {
@@ -372,7 +372,7 @@ bool make_telemetry_output(const std::string& text, fastnav::bridge::TelemetryOu
       error = listener.error();
       return false;
     }
-    std::fprintf(stderr, "fastnav bridge: telemetry listening on tcp %s:%u\n", t.host.c_str(), unsigned{listener.value()->port()});
+    std::fprintf(stderr, "%s: telemetry listening on tcp %s:%u\n", who, t.host.c_str(), unsigned{listener.value()->port()});
     std::shared_ptr<posix::TcpListener> l(std::move(listener).value());
     out.accept = [l](hal::Micros timeout) -> bridge::OpenedStream { return {l->accept(timeout), {}, {}}; };
   }
@@ -395,6 +395,22 @@ fastnav::cli::OpenedBridge open_bridge(const fastnav::cli::BridgeRequest& r, con
   auto session = std::make_unique<HostBridge>(std::move(a), std::move(b), std::move(telemetry));
   if (!session->start(out.error)) return out;
   out.session = std::move(session);
+  return out;
+}
+
+/// `fastnav run --telemetry`: the bridge's publisher as the controller's telemetry sink,
+/// sending the controller's own records (once each, or at `hz`).
+fastnav::cli::OpenedTelemetrySink open_telemetry_sink(const fastnav::cli::TelemetrySinkRequest& r,
+                                                       const fastnav::hal::Clock& clock) {
+  using namespace fastnav;
+  cli::OpenedTelemetrySink out;
+  bridge::TelemetryOutput o;
+  if (!make_telemetry_output(r.endpoint, o, out.error, out.bad_address, "fastnav run")) return out;
+  o.producer_only = true;
+  const hal::Micros period = r.hz > 0 ? static_cast<hal::Micros>(1e6 / r.hz) : 0;
+  auto publisher = std::make_unique<bridge::TelemetryPublisher>(std::move(o), clock, period);
+  publisher->start();
+  out.sink = std::move(publisher);
   return out;
 }
 
@@ -504,5 +520,6 @@ int main(int argc, char** argv) {
   platform.open_simulator = open_simulator;
   platform.open_bridge = [](const fastnav::cli::BridgeRequest& r) { return open_bridge(r, clock); };
   platform.open_telemetry = open_telemetry;
+  platform.open_telemetry_sink = [](const fastnav::cli::TelemetrySinkRequest& r) { return open_telemetry_sink(r, clock); };
   return fastnav::cli::run(argc, argv, platform);
 }

@@ -42,6 +42,8 @@ set(check_bridge ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_bridge.
 add_test(NAME "bridge: probe --drive through tcp <-> udpcan <-> tcp-listen bridges, counters and telemetry" COMMAND ${check_bridge} tunnel)
 add_test(NAME "bridge: bad endpoints exit 2, a missing device or refused connection exits 1" COMMAND ${check_bridge} errors)
 add_test(NAME "bridge: SocketCAN on a kernel without AF_CAN is a clear error" COMMAND ${check_bridge} no-af-can)
+add_test(NAME "bridge: fastnav run publishes its own telemetry (state, goal, pose), read by fastnav telemetry" COMMAND ${check_bridge} run-telemetry)
+add_test(NAME "bridge: fastnav run with a bad --telemetry endpoint exits 2 before connecting" COMMAND ${check_bridge} run-telemetry-errors)
 
 # On a real kernel: scripts/vm-can-test boots Debian's kernel under qemu with vcan and runs
 # this binary (not run on the host: it needs vcan) and the tunnelled session in the VM.

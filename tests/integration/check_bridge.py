@@ -6,8 +6,16 @@ usage: check_bridge.py FASTNAV ROBOT_SIM CASE
              fastnav probe --drive; the counters of both bridges and the telemetry of bridge 1
   errors     bad endpoints exit 2 with the reason; a missing device and a refused connection exit 1
   no-af-can  can:vcan0 on this kernel: exit 1 and the clear SocketCAN message (skipped if it has AF_CAN)
+  run-telemetry
+             fastnav run --telemetry udpcan against robot-sim over TCP, read by fastnav telemetry: known
+             navigator states, the run's goal, a pose that moves to it; then over tcp-listen with a
+             reader that leaves mid-run: the run still arrives and counts the failed records
+  run-telemetry-errors
+             bad --telemetry endpoints exit 2 before the robot is connected
 """
 import json
+import math
+import os
 import re
 import socket
 import subprocess
@@ -159,6 +167,131 @@ def no_af_can(fastnav):
     print("no-af-can: ok")
 
 
+KNOWN_STATES = {"plan", "follow", "replan", "recover", "arrived"}
+
+
+def room(d):
+    """A walled 4 m x 3 m room (no obstacles the map lacks) for a short, sure run."""
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    from check_probe import write_map
+    known = os.path.join(d, "room.map")
+    write_map(known, 40, 30, [])
+    return known
+
+
+def run_telemetry(fastnav, robot_sim):
+    import tempfile
+    start, goal = (1.0, 1.5), (3.2, 1.5)
+    with tempfile.TemporaryDirectory() as d:
+        known = room(d)
+        config = os.path.join(d, "profile.json")
+        with open(config, "w") as f:
+            json.dump({"max_speed_mps": 0.35}, f)
+        run_argv = [fastnav, "run", "--map", known, "--start", f"{start[0]},{start[1]},0", "--goal", f"{goal[0]},{goal[1]}",
+                    "--config", config, "--json"]
+
+        # 1. udpcan: every control cycle's record, read by `fastnav telemetry`.
+        sim = Proc([robot_sim, "--tcp", "127.0.0.1:0", "--world", known, "--start", f"{start[0]},{start[1]},0",
+                    "--realtime-factor", "2", "--quiet"], "stdout:listening on")
+        port = re.search(r"tcp 127\.0\.0\.1:(\d+)", "".join(sim.lines)).group(1)
+        t1, t2 = free_udp_ports(2)
+        reader = subprocess.Popen([fastnav, "telemetry", "--from", f"udpcan:{t2}:{t1}", "--seconds", "280", "--json"],
+                                  stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        time.sleep(0.5)  # the reader binds its port
+        t0 = time.monotonic()
+        p = subprocess.run(run_argv[:2] + ["--robot", f"tcp:127.0.0.1:{port}", "--telemetry", f"udpcan:{t1}:{t2}"] + run_argv[2:],
+                           capture_output=True, text=True, timeout=300)
+        run_s = time.monotonic() - t0
+        time.sleep(0.3)
+        reader.terminate()
+        try:
+            tout, terr = reader.communicate(timeout=15)
+        except subprocess.TimeoutExpired:
+            reader.kill()
+            fail("fastnav telemetry did not stop on SIGTERM")
+        sim.stop()
+        if p.returncode != 0:
+            fail("fastnav run with --telemetry must arrive", p)
+        j = json.loads(p.stdout)
+        recs = [json.loads(x) for x in tout.strip().splitlines() if x.strip()]
+        if j.get("telemetry") != f"udpcan:{t1}:{t2}" or j.get("telemetry_errors") != 0 or j.get("telemetry_records", 0) < 10:
+            fail(f"the run's telemetry counters: {j}", p)
+        if len(recs) < 10 or len(recs) > j["telemetry_records"]:
+            fail(f"{len(recs)} records read, {j['telemetry_records']} sent: {terr[-1000:]}")
+        states = [r["state"] for r in recs]
+        if not set(states) <= KNOWN_STATES or "follow" not in states:
+            fail(f"navigator states must be known ones with 'follow' among them, got {sorted(set(states))}")
+        if states[-1] != "arrived":
+            fail(f"the last record (sent as the run ends) must say 'arrived', got {states[-8:]}")
+        for r in recs:
+            if r["goal"] is None or abs(r["goal"][0] - goal[0]) > 0.0015 or abs(r["goal"][1] - goal[1]) > 0.0015:
+                fail(f"every record carries the run's goal {goal}: {r}")
+        seqs = [r["sequence"] for r in recs]
+        if any((b - a) % 256 != 1 for a, b in zip(seqs, seqs[1:])):
+            fail(f"one record per sequence number, in order (none lost on loopback): {seqs}")
+        dist = [math.hypot(r["x_m"] - goal[0], r["y_m"] - goal[1]) for r in recs]
+        if not (dist[0] > 1.8 and dist[-1] < 0.3 and abs(recs[-1]["x_m"] - j["final_x_m"]) < 0.01):
+            fail(f"the pose must move from the start to the goal (distance {dist[0]:.2f} -> {dist[-1]:.2f} m), "
+                 f"ending at the run's final pose {j['final_x_m']}: {recs[-1]}")
+        if not any(r["link_up"] and r["motors"] and r["v_mps"] > 0.1 for r in recs):
+            fail(f"the robot state's motion and flags must be in the records: {recs[len(recs) // 2]}")
+        print(f"udpcan: run {run_s:.1f} s, {j}; {len(recs)} records, states {sorted(set(states))}, last {recs[-1]}")
+
+        # 2. tcp-listen at 5 Hz: a reader takes 3 records and leaves; the run goes on and arrives.
+        sim = Proc([robot_sim, "--tcp", "127.0.0.1:0", "--world", known, "--start", f"{start[0]},{start[1]},0",
+                    "--realtime-factor", "2", "--quiet"], "stdout:listening on")
+        port = re.search(r"tcp 127\.0\.0\.1:(\d+)", "".join(sim.lines)).group(1)
+        run = Proc(run_argv[:2] + ["--robot", f"tcp:127.0.0.1:{port}", "--telemetry", "tcp-listen:127.0.0.1:0",
+                                   "--telemetry-hz", "5"] + run_argv[2:], "stderr:telemetry listening on")
+        tport = re.search(r"listening on tcp 127\.0\.0\.1:(\d+)", "".join(run.lines)).group(1)
+        tel = subprocess.run([fastnav, "telemetry", "--from", f"tcp:127.0.0.1:{tport}", "--count", "3", "--seconds", "60", "--json"],
+                             capture_output=True, text=True, timeout=90)
+        try:
+            out, err = run.proc.communicate(timeout=300)
+        except subprocess.TimeoutExpired:
+            run.proc.kill()
+            fail("fastnav run did not end")
+        sim.stop()
+        if tel.returncode != 0:
+            fail("reading the run's telemetry over TCP", tel)
+        trecs = [json.loads(x) for x in tel.stdout.strip().splitlines()]
+        if len(trecs) != 3 or not all(r["state"] in KNOWN_STATES and r["goal"] is not None for r in trecs):
+            fail(f"TCP telemetry records: {trecs}")
+        if run.proc.returncode != 0:
+            fail(f"a telemetry reader that leaves must not stop the run: exit {run.proc.returncode}: {out} {err[-2000:]}")
+        j2 = json.loads(out)
+        if not (j2["arrived"] and j2["telemetry_records"] >= 3 and j2["telemetry_errors"] >= 1):
+            fail(f"the records to the reader that left must be counted as errors: {j2}")
+        print(f"tcp-listen: {j2}; reader got {trecs[-1]}")
+
+
+def run_telemetry_errors(fastnav):
+    import tempfile
+    with tempfile.TemporaryDirectory() as d:
+        known = room(d)
+        robot = socket.socket()  # a robot that would see a connection if run got that far
+        robot.bind(("127.0.0.1", 0))
+        robot.listen(4)
+        robot.setblocking(False)
+        base = [fastnav, "run", "--robot", f"tcp:127.0.0.1:{robot.getsockname()[1]}", "--map", known,
+                "--start", "1.0,1.5,0", "--goal", "3.0,1.5"]
+        cases = [(["--telemetry", "udp:1:2"], "unknown scheme 'udp'"),
+                 (["--telemetry", "tcp:127.0.0.1:1"], "--telemetry"),  # the reader's form, not a publisher's
+                 (["--telemetry", "udpcan:1"], "--telemetry"),
+                 (["--telemetry-hz", "5"], "needs --telemetry")]
+        for extra, words in cases:
+            p = subprocess.run(base + extra, capture_output=True, text=True, timeout=30)
+            if p.returncode != 2 or words not in p.stderr:
+                fail(f"{extra} must exit 2 naming '{words}'", p)
+            try:
+                robot.accept()[0].close()
+                fail(f"{extra}: the robot was connected before the endpoint was refused", p)
+            except BlockingIOError:
+                pass
+        robot.close()
+    print("run-telemetry-errors: ok")
+
+
 def main():
     fastnav, robot_sim, case = sys.argv[1:4]
     if case == "tunnel":
@@ -167,6 +300,10 @@ def main():
         errors(fastnav)
     elif case == "no-af-can":
         no_af_can(fastnav)
+    elif case == "run-telemetry":
+        run_telemetry(fastnav, robot_sim)
+    elif case == "run-telemetry-errors":
+        run_telemetry_errors(fastnav)
     else:
         fail(f"unknown case {case}")
 

@@ -174,6 +174,13 @@ int run(int argc, char** argv, const Platform& platform) {
   ru->add_option("--set", run_args.set, "override a profile parameter, KEY=VALUE (repeatable)")->option_text("KEY=VALUE");
   ru->add_flag("--json", run_args.json, "print one JSON object");
   ru->add_flag("--trace", run_args.trace, "print the controller's events to stderr");
+  ru->add_option("--telemetry", run_args.telemetry,
+                 "publish the controller's telemetry (pose, motion, navigator state, goal): can:IFACE[:ID] (0x6F0), "
+                 "udpcan:LOCAL:PEER[:ID] or tcp-listen:HOST:PORT")
+      ->option_text("ENDPOINT");
+  ru->add_option("--telemetry-hz", run_args.telemetry_hz,
+                 "telemetry records per second (default: one per control cycle)")
+      ->check(number_in(0.1, 1000.0, "a rate from 0.1 to 1000 Hz"));
   ru->callback([&] {
     char tail = 0;
     if (std::sscanf(start_text.c_str(), "%lf,%lf,%lf%c", &run_args.start_x, &run_args.start_y,

@@ -14,6 +14,44 @@ namespace fastnav::cli {
 namespace {
 constexpr hal::Micros kConnectTimeout = 10 * hal::kMicrosPerSecond;
 constexpr std::int32_t kMaxSide = 1024;
+
+/// The robot base as the navigator sees it, keeping a copy of the newest state it polled (for
+/// the telemetry's motion and flags). Everything else is passed through.
+class StateTap final : public hal::RobotBase {
+ public:
+  explicit StateTap(hal::RobotBase& base) : base_(base) {}
+  hal::BaseStatus connect(hal::Micros timeout_us) override { return base_.connect(timeout_us); }
+  hal::BaseStatus enable_motors(bool on) override { return base_.enable_motors(on); }
+  hal::BaseStatus set_velocity(float v_mps, float w_radps) override { return base_.set_velocity(v_mps, w_radps); }
+  hal::BaseStatus stop() override { return base_.stop(); }
+  hal::BaseStatus emergency_stop() override { return base_.emergency_stop(); }
+  hal::BaseStatus poll(hal::RobotState& state, hal::Micros wait_us) override {
+    const hal::BaseStatus s = base_.poll(state, wait_us);
+    if (s == hal::BaseStatus::ok) last_ = state;
+    return s;
+  }
+  hal::RobotIdentity identity() const override { return base_.identity(); }
+  void disconnect() override { base_.disconnect(); }
+  const hal::RobotState& last() const noexcept { return last_; }
+
+ private:
+  hal::RobotBase& base_;
+  hal::RobotState last_{};
+};
+
+hal::NavigatorState telemetry_state(nav::NavState s) noexcept {
+  switch (s) {
+    case nav::NavState::idle: return hal::NavigatorState::idle;
+    case nav::NavState::plan: return hal::NavigatorState::plan;
+    case nav::NavState::follow: return hal::NavigatorState::follow;
+    case nav::NavState::replan: return hal::NavigatorState::replan;
+    case nav::NavState::recover: return hal::NavigatorState::recover;
+    case nav::NavState::arrived: return hal::NavigatorState::arrived;
+    case nav::NavState::unreachable: return hal::NavigatorState::unreachable;
+    case nav::NavState::fault: return hal::NavigatorState::fault;
+  }
+  return hal::NavigatorState::unknown;
+}
 }  // namespace
 
 int run_command(const RunArgs& a, const Platform& platform) {
@@ -36,6 +74,23 @@ int run_command(const RunArgs& a, const Platform& platform) {
     std::fprintf(stderr, "fastnav run: --map %s: over %d x %d cells\n", a.map.c_str(), kMaxSide, kMaxSide);
     return 2;
   }
+  // The telemetry output first: a bad endpoint is a usage error, before the robot is touched.
+  std::unique_ptr<hal::TelemetrySink> telemetry;
+  if (!a.telemetry.empty()) {
+    if (!platform.open_telemetry_sink) {
+      std::fprintf(stderr, "fastnav run: --telemetry is not available on this platform\n");
+      return 2;
+    }
+    OpenedTelemetrySink t = platform.open_telemetry_sink(TelemetrySinkRequest{a.telemetry, a.telemetry_hz});
+    if (!t.sink) {
+      std::fprintf(stderr, "fastnav run: --telemetry %s: %s\n", a.telemetry.c_str(), t.error.c_str());
+      return t.bad_address ? 2 : 1;
+    }
+    telemetry = std::move(t.sink);
+  } else if (a.telemetry_hz > 0) {
+    std::fprintf(stderr, "fastnav run: --telemetry-hz needs --telemetry\n");
+    return 2;
+  }
   OpenedRobot opened = platform.open_robot(a.robot);
   if (!opened.base) {
     std::fprintf(stderr, "fastnav run: %s\n", opened.error.c_str());
@@ -47,7 +102,8 @@ int run_command(const RunArgs& a, const Platform& platform) {
                  opened.diagnostics ? ": " : "", opened.diagnostics ? opened.diagnostics().c_str() : "");
     return 1;
   }
-  nav::Navigator navigator(*opened.base);
+  StateTap tap(*opened.base);
+  nav::Navigator navigator(tap);
   nav::NavigatorSetup setup;
   const core::GridView view = grid->view();
   setup.known_map = &view;
@@ -63,10 +119,26 @@ int run_command(const RunArgs& a, const Platform& platform) {
     opened.base->disconnect();
     return 2;
   }
-  const nav::NavState end = navigator.run();
+  const auto publish = [&] {
+    if (!telemetry) return;
+    hal::TelemetryRecord record;
+    record.pose = navigator.pose();
+    record.robot = tap.last();
+    record.state = telemetry_state(navigator.state());
+    record.has_goal = true;
+    record.goal = setup.goal;
+    telemetry->publish(record);
+  };
+  publish();
+  nav::NavState end = navigator.state();
+  while (!nav::is_terminal(end)) {  // Navigator::run(), with a record after every cycle
+    end = navigator.step();
+    publish();
+  }
   const nav::NavReport& r = navigator.report();
   const core::Pose2 pose = navigator.pose();
   opened.base->disconnect();
+  if (telemetry) telemetry->close();  // the final record goes out first
   const Summary cycle = summarize(r.cycle_us);
   if (a.json) {
     nlohmann::json j{{"arrived", end == nav::NavState::arrived},
@@ -81,12 +153,21 @@ int run_command(const RunArgs& a, const Platform& platform) {
                      {"final_y_m", pose.position.y()},
                      {"cycle_p99_us", cycle.p99},
                      {"robot", a.robot}};
+    if (telemetry) {
+      j["telemetry"] = a.telemetry;
+      j["telemetry_records"] = telemetry->records();
+      j["telemetry_errors"] = telemetry->errors();
+    }
     std::printf("%s\n", j.dump().c_str());
   } else {
     std::printf("run %s: %s%s%s after %.1f s; driven %.2f m, %u replans, %u recoveries; at (%.2f, %.2f) by odometry\n",
                 a.robot.c_str(), nav::to_string(end), r.reason.empty() ? "" : ": ", r.reason.c_str(), r.time_s,
                 r.path_length_m, r.replans, r.recoveries, static_cast<double>(pose.position.x()),
                 static_cast<double>(pose.position.y()));
+    if (telemetry)
+      std::printf("  telemetry on %s: %llu records sent, %llu not sent\n", a.telemetry.c_str(),
+                  static_cast<unsigned long long>(telemetry->records()),
+                  static_cast<unsigned long long>(telemetry->errors()));
   }
   return end == nav::NavState::arrived ? 0 : 1;
 }

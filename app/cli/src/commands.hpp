@@ -83,6 +83,8 @@ struct RunArgs {
   std::vector<std::string> set;  ///< KEY=VALUE profile overrides, after the config file
   bool json = false;
   bool trace = false;
+  std::string telemetry;    ///< telemetry endpoint, or empty
+  double telemetry_hz = 0;  ///< 0: one record per control cycle
 };
 int run_command(const RunArgs& args, const Platform& platform);
 

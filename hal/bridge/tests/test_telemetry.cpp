@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <thread>
+#include <vector>
 
 #include "fastnav/bridge/loopback_can.hpp"
 #include "fastnav/bridge/telemetry.hpp"
@@ -172,4 +173,58 @@ TEST_CASE("telemetry: the publisher sends a record about every period, with the 
   CHECK(t.goal_y_m == Approx(4.0));
   CHECK(pub.records() >= 5);
   CHECK(pub.sips() == 1);
+}
+
+TEST_CASE("telemetry: as a producer's sink (period 0) it sends each published record once, the last one at close") {
+  auto net = bridge::LoopbackCanNetwork::create();
+  auto reader = net->attach(4096);
+  bridge::TelemetryOutput out;
+  out.bus = net->attach(64);
+  out.producer_only = true;
+  bridge::TelemetryPublisher pub(std::move(out), kClock, 0);
+  pub.start();
+  hal::TelemetrySink& sink = pub;
+  bridge::TelemetryDecoder d;
+  Telemetry t;
+  hal::CanFrame fr;
+  // Nothing before the first record: no SIP-based records for a producer.
+  CHECK(reader->receive(fr, 150 * hal::kMicrosPerMilli).status == hal::IoStatus::timeout);
+  hal::TelemetryRecord r;
+  r.pose = core::Pose2{{1.5F, -0.25F}, 0.5F};
+  r.robot.stamp_us = kClock.now_us();
+  r.robot.left_wheel_mps = r.robot.right_wheel_mps = 0.3F;
+  r.robot.motors_enabled = true;
+  r.robot.odometry = core::Pose2{{9.0F, 9.0F}, 0.0F};  // the producer's pose wins over odometry
+  r.has_goal = true;
+  r.goal = {4.0F, 2.0F};
+  const hal::NavigatorState states[] = {hal::NavigatorState::plan, hal::NavigatorState::follow, hal::NavigatorState::replan,
+                                        hal::NavigatorState::arrived};
+  std::vector<Telemetry> got;
+  for (std::size_t i = 0; i < 3; ++i) {
+    r.state = states[i];
+    sink.publish(r);
+    const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(3);
+    while (got.size() <= i && std::chrono::steady_clock::now() < end)
+      if (reader->receive(fr, 100 * hal::kMicrosPerMilli).ok() && d.on_frame(fr, t)) got.push_back(t);
+  }
+  r.state = states[3];
+  sink.publish(r);
+  sink.close();  // the pending record still goes out
+  while (reader->receive(fr, 100 * hal::kMicrosPerMilli).ok())
+    if (d.on_frame(fr, t)) got.push_back(t);
+  REQUIRE(got.size() == 4);  // once each: no repeats between publishes
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    CHECK(got[i].state == states[i]);
+    CHECK(got[i].sequence == i);
+  }
+  CHECK(got[0].x_m == Approx(1.5).margin(0.001));
+  CHECK(got[0].y_m == Approx(-0.25).margin(0.001));
+  CHECK(got[0].heading_rad == Approx(0.5).margin(0.001));
+  CHECK(got[0].v_mps == Approx(0.3).margin(0.001));
+  CHECK((got[0].flags & bridge::kMotorsEnabled) != 0);
+  CHECK(got[0].has_goal);
+  CHECK(got[0].goal_x_m == Approx(4.0).margin(0.001));
+  CHECK(got[0].goal_y_m == Approx(2.0).margin(0.001));
+  CHECK(sink.records() == 4);
+  CHECK(sink.errors() == 0);
 }

@@ -10,6 +10,7 @@
 #include "fastnav/core/grid.hpp"
 #include "fastnav/hal/io_result.hpp"
 #include "fastnav/hal/robot_base.hpp"
+#include "fastnav/hal/telemetry_sink.hpp"
 #include "fastnav/hal/time.hpp"
 
 namespace fastnav::cli {
@@ -97,6 +98,17 @@ struct OpenedTelemetry {
   bool bad_address = false;
 };
 
+/// `fastnav run --telemetry`: the controller's own telemetry output.
+struct TelemetrySinkRequest {
+  std::string endpoint;  ///< can:IFACE[:ID], udpcan:LOCAL:PEER[:ID] or tcp-listen:HOST:PORT
+  double hz = 0.0;       ///< records per second; 0: one per record published (per control cycle)
+};
+struct OpenedTelemetrySink {
+  std::unique_ptr<hal::TelemetrySink> sink;  ///< null on error
+  std::string error;
+  bool bad_address = false;  ///< the endpoint itself is malformed (a usage error)
+};
+
 struct Platform {
   const hal::Clock* clock = nullptr;
   /// Opens `address` ("tcp:HOST:PORT", "serial:DEVICE[@BAUD]", ...); does not connect yet.
@@ -112,6 +124,9 @@ struct Platform {
   std::function<OpenedBridge(const BridgeRequest& request)> open_bridge;
   /// Opens a telemetry reader on `address` (`fastnav telemetry`). Null if unavailable.
   std::function<OpenedTelemetry(const std::string& address)> open_telemetry;
+  /// Opens a telemetry output on an endpoint (`fastnav run --telemetry`); it sends in the
+  /// background from then on. Null if unavailable.
+  std::function<OpenedTelemetrySink(const TelemetrySinkRequest& request)> open_telemetry_sink;
 };
 
 }  // namespace fastnav::cli

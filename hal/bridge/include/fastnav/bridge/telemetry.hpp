@@ -19,6 +19,7 @@
 
 #include "fastnav/hal/can_bus.hpp"
 #include "fastnav/hal/robot_base.hpp"
+#include "fastnav/hal/telemetry_sink.hpp"
 #include "fastnav/hal/time.hpp"
 #include "fastnav/pioneer/odometry.hpp"
 #include "fastnav/pioneer/packet.hpp"
@@ -28,11 +29,8 @@ namespace fastnav::bridge {
 inline constexpr std::uint32_t kDefaultTelemetryId = 0x6F0;
 
 /// The navigator's states (app/navigator's NavState, same numbers), and unknown for a
-/// producer that does not know them (a bridge that only sees the robot link).
-enum class NavigatorState : std::uint8_t {
-  idle = 0, plan, follow, replan, recover, arrived, unreachable, fault,
-  unknown = 0xFF,
-};
+/// producer that does not know them; defined with the sink interface (hal/telemetry_sink.hpp).
+using NavigatorState = hal::NavigatorState;
 const char* to_string(NavigatorState s) noexcept;
 
 enum TelemetryFlag : std::uint8_t {
