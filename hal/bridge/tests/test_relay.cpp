@@ -104,6 +104,12 @@ TEST_CASE("relay: a pipe, CAN, a pipe: bytes both ways, counted on both relays")
   REQUIRE(right_user->write(ba, hal::kMicrosPerSecond).ok());
   CHECK(read_n(*right_user, ab.size(), 20) == ab);
   CHECK(read_n(*left_user, ba.size(), 20) == ba);
+  // A relay counts a chunk after handing it on, so the reader may see the bytes first.
+  CHECK(eventually(5, [&] {
+    const bridge::RelayCounters a = one.counters(), b = two.counters();
+    return a.a_to_b.bytes == ab.size() && a.b_to_a.bytes == ba.size() && b.a_to_b.bytes == ab.size() &&
+           b.b_to_a.bytes == ba.size() && a.b.link.messages_out == b.a.link.messages_in;
+  }));
   const bridge::RelayCounters c1 = one.counters(), c2 = two.counters();
   CHECK(c1.a_to_b.bytes == ab.size());
   CHECK(c1.b_to_a.bytes == ba.size());
