@@ -27,7 +27,8 @@ add_executable(fastnav-arm
   ${_cli}/src/cmd_probe.cpp
   ${_cli}/src/profile_overrides.cpp
   ${_cli}/src/stats.cpp
-  ${_maps}/src/movingai.cpp)
+  ${_maps}/src/movingai.cpp
+  ${_maps}/src/file_bytes.cpp)
 target_include_directories(fastnav-arm PRIVATE ${_cli}/include ${_cli}/src ${_maps}/include ${_maps}/src)
 target_link_libraries(fastnav-arm PRIVATE
   fastnav::navigator fastnav::pioneer fastnav::posix fastnav::hal fastnav::core

@@ -45,7 +45,8 @@ endif()
 # fuzz_movingai: as before.
 if(FASTNAV_BUILD_TESTS OR FASTNAV_FUZZ)
   if(_fastnav_libfuzzer)
-    add_executable(fuzz_movingai ${_maps_fuzz_dir}/fuzz_movingai.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/movingai.cpp)
+    add_executable(fuzz_movingai ${_maps_fuzz_dir}/fuzz_movingai.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/movingai.cpp
+      ${CMAKE_CURRENT_SOURCE_DIR}/src/file_bytes.cpp)
     target_include_directories(fuzz_movingai PRIVATE
       ${CMAKE_CURRENT_SOURCE_DIR}/include $<TARGET_PROPERTY:fastnav::core,INTERFACE_INCLUDE_DIRECTORIES>)
     target_compile_options(fuzz_movingai PRIVATE ${_maps_fuzz_flags})

@@ -4,14 +4,11 @@
 
 #include <algorithm>
 #include <array>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <limits>
-#include <memory>
-#include <system_error>
 
+#include "file_bytes.hpp"
 #include "text_lines.hpp"
 
 namespace fastnav::maps {
@@ -24,8 +21,6 @@ using detail::split;
 
 constexpr std::int64_t max_side = 65535;
 constexpr std::int64_t max_cells = std::int64_t{1} << 26;
-// Far above any real benchmark file (the largest are a few MB); stops /dev/zero and the like.
-constexpr std::size_t max_file_bytes = std::size_t{1} << 28;
 
 // A field echoed in an error: quoted, cut short so a huge token cannot make a huge message.
 std::string quote(std::string_view s) {
@@ -246,34 +241,6 @@ Loaded<Scenario> parse_scen(std::string_view text) {
   return r;
 }
 
-struct FileCloser {
-  void operator()(std::FILE* f) const noexcept { std::fclose(f); }
-};
-
-// Reads a whole file; on failure returns false with a message (without the path).
-bool read_file(const std::string& path, std::string& out, std::string& error) {
-  const std::unique_ptr<std::FILE, FileCloser> f(std::fopen(path.c_str(), "rb"));
-  if (!f) {
-    error = "cannot open file: " + std::generic_category().message(errno);
-    return false;
-  }
-  std::array<char, 1 << 16> buf{};
-  for (;;) {
-    const std::size_t n = std::fread(buf.data(), 1, buf.size(), f.get());
-    out.append(buf.data(), n);
-    if (out.size() > max_file_bytes) {
-      error = "file is larger than " + std::to_string(max_file_bytes) + " bytes";
-      return false;
-    }
-    if (n < buf.size()) break;
-  }
-  if (std::ferror(f.get()) != 0) {
-    error = "cannot read file: " + std::generic_category().message(errno);
-    return false;
-  }
-  return true;
-}
-
 std::string with_path(const std::string& path, const std::string& error) { return path + ": " + error; }
 
 template <class T, class Parse>
@@ -281,7 +248,7 @@ Loaded<T> load(const std::string& path, Parse parse) noexcept {
   try {
     std::string text;
     std::string error;
-    if (!read_file(path, text, error)) return fail<T>(with_path(path, error));
+    if (!detail::read_file_bytes(path, text, error)) return fail<T>(with_path(path, error));
     Loaded<T> r = parse(text);
     if (!r) r.error = with_path(path, r.error);
     return r;
