@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <span>
 #include <system_error>
+#include <unistd.h>
 #include <vector>
 
 #include "fastnav/bridge/can_byte_stream.hpp"
@@ -521,5 +522,6 @@ int main(int argc, char** argv) {
   platform.open_bridge = [](const fastnav::cli::BridgeRequest& r) { return open_bridge(r, clock); };
   platform.open_telemetry = open_telemetry;
   platform.open_telemetry_sink = [](const fastnav::cli::TelemetrySinkRequest& r) { return open_telemetry_sink(r, clock); };
+  platform.stderr_is_terminal = [] { return isatty(STDERR_FILENO) == 1; };
   return fastnav::cli::run(argc, argv, platform);
 }

@@ -280,7 +280,7 @@ int run(int argc, char** argv, const Platform& platform) {
       rc = 2;
       return;
     }
-    rc = sweep_command(sweep);
+    rc = sweep_command(sweep, platform);
   });
 
   BridgeArgs bridge;

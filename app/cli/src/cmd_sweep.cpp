@@ -2,7 +2,6 @@
 // raised from 0 while the time keeps falling, for the textbook and the fast A* -- printed as
 // the paper's two tables with expansions, path cost, suboptimality and the speed-up.
 // Exit codes: 0 done, 1 a row broke its cost guarantee, 2 bad input.
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -51,7 +50,7 @@ std::string percent_text(const SweepRow& r) {
 // A one-line bar on stderr, redrawn in place; only on a terminal, so pipes and files never see it.
 class ProgressBar {
  public:
-  explicit ProgressBar(bool wanted) : on_(wanted && isatty(fileno(stderr)) == 1) {}
+  explicit ProgressBar(bool on) : on_(on) {}
   ~ProgressBar() {
     if (on_) std::fprintf(stderr, "\r\033[K");
   }
@@ -225,7 +224,7 @@ int sweep_error(const SweepArgs& args, const std::string& status, const std::str
 
 }  // namespace
 
-int sweep_command(const SweepArgs& args) {
+int sweep_command(const SweepArgs& args, const Platform& platform) {
   if (!args.map.empty() && args.figure_width > 0)
     return sweep_error(args, "bad_map", "--figure-size is for the built-in map, not with --map");
   MapInput in;
@@ -261,7 +260,7 @@ int sweep_command(const SweepArgs& args) {
   auto planner = std::make_unique<WorkPlanner>();
   offline::SweepOutcome out;
   {
-    const ProgressBar bar(!args.no_progress);
+    const ProgressBar bar(!args.no_progress && platform.stderr_is_terminal && platform.stderr_is_terminal());
     out = offline::run_sweep(query, settings, *planner, [&bar](const offline::SweepProgress& p) { bar(p); });
   }
   if (!out.report)

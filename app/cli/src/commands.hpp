@@ -123,7 +123,7 @@ struct SweepArgs {
   bool csv = false, markdown = false, json = false;
   bool no_progress = false;
 };
-int sweep_command(const SweepArgs& args);
+int sweep_command(const SweepArgs& args, const Platform& platform);
 
 struct BridgeArgs {
   std::string a, b;          ///< link endpoints

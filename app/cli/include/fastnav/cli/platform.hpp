@@ -127,6 +127,8 @@ struct Platform {
   /// Opens a telemetry output on an endpoint (`fastnav run --telemetry`); it sends in the
   /// background from then on. Null if unavailable.
   std::function<OpenedTelemetrySink(const TelemetrySinkRequest& request)> open_telemetry_sink;
+  /// Whether stderr is a terminal (progress bars are drawn only there). Unset: it is not.
+  std::function<bool()> stderr_is_terminal;
 };
 
 }  // namespace fastnav::cli
