@@ -41,10 +41,12 @@ Control::Control(const Profile& profile) : profile_(profile) {}
 void Control::reset_path() { progress_ = 0; }
 
 Command Control::follow(const core::Pose2& pose, std::span<const core::Vec2> path, const hal::RobotState& state,
-                        float dt_s) {
+                        float dt_s, bool starting) {
   const core::Velocity current{0.5F * (state.left_wheel_mps + state.right_wheel_mps),
                                (state.right_wheel_mps - state.left_wheel_mps) / kWheelTrackM};
-  const core::FollowResult r = core::follow_path(pose, path, progress_, current, dt_s, follower_params(profile_));
+  core::FollowerParams params = follower_params(profile_);
+  if (starting) params.rotate_in_place_rad = std::min(params.rotate_in_place_rad, core::deg_to_rad(profile_.start_align_deg));
+  const core::FollowResult r = core::follow_path(pose, path, progress_, current, dt_s, params);
   progress_ = r.progress;
   return Command{r.command.v_mps, r.command.w_radps, r.arrived(), r.distance_to_goal_m};
 }

@@ -26,8 +26,11 @@ class Control {
   /// Forgets the progress along the old path (a new path was adopted).
   void reset_path();
   /// Pure pursuit along `path` (map frame, metres) from `pose`, limited by the profile's
-  /// speed and acceleration limits relative to the current wheel speeds over `dt_s`.
-  Command follow(const core::Pose2& pose, std::span<const core::Vec2> path, const hal::RobotState& state, float dt_s);
+  /// speed and acceleration limits relative to the current wheel speeds over `dt_s`. With
+  /// `starting`, the robot turns on the spot until it faces the path within the profile's
+  /// start_align_deg, so the front ring has swept the way before the first metre is driven.
+  Command follow(const core::Pose2& pose, std::span<const core::Vec2> path, const hal::RobotState& state, float dt_s,
+                 bool starting = false);
   /// The action limiters (when the profile has them on): forward speed limited by the echoes
   /// in front, a turn away from a near obstacle. `state` holds the latest sonar ranges.
   /// Near the goal (`distance_to_goal_m` within the slow distance) the stop distance shrinks:

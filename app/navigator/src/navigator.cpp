@@ -37,6 +37,7 @@ constexpr std::int32_t kMaxSide = 1024;
 constexpr hal::Micros kPollWait = 250 * hal::kMicrosPerMilli;  // 2.5 SIP periods
 constexpr float kRobotRadius = 0.25F;
 constexpr float kRetraceToleranceM = 0.03F;  // a backup keeps this close to where the robot has been
+constexpr float kStartMoveM = 0.05F;         // until the robot has driven this far, it is starting
 constexpr float kMinBackupM = 0.1F;          // a shorter backup is not worth it
 constexpr std::size_t kMaxDoubtZones = 8;  // places a closer look forgets along the known way
 constexpr float kNoRange = 1e30F;            // in_doubt() for a place, not an echo
@@ -583,7 +584,8 @@ void NavigatorImpl::follow() {
     start_recovery(RecoveryKind::contact, "stalled against an obstacle");
     return;
   }
-  const detail::Command wanted = control_->follow(pose_, path_m_, state_, 0.1F);
+  const bool starting = report_.path_length_m < static_cast<double>(kStartMoveM);
+  const detail::Command wanted = control_->follow(pose_, path_m_, state_, 0.1F, starting);
   if (wanted.arrived) {
     finish(NavState::arrived, {});
     return;

@@ -76,6 +76,7 @@ const std::map<std::string, Setter>& setters() {
       {"accel_mps2", real(&Profile::accel_mps2, 0.01, 2.0)},
       {"rot_accel_deg_s2", real(&Profile::rot_accel_deg_s2, 1.0, 500.0)},
       {"lookahead_m", real(&Profile::lookahead_m, 0.05, 5.0)},
+      {"start_align_deg", real(&Profile::start_align_deg, 1.0, 180.0)},
       {"goal_tolerance_m", real(&Profile::goal_tolerance_m, 0.01, 2.0)},
       {"action_limiters", flag(&Profile::action_limiters)},
       {"avoid_front", flag(&Profile::avoid_front)},
@@ -112,6 +113,7 @@ std::optional<Profile> named_profile(const std::string& name) {
     p.decision_distance_m = 0.05F;
     p.action_limiters = false;
     p.collision_monitor = false;
+    p.start_align_deg = 60.0F;  // the follower's usual threshold: the paper's robot just drives
     p.incremental_planner = false;
     p.max_closer_looks = 0;
     return p;
@@ -121,6 +123,7 @@ std::optional<Profile> named_profile(const std::string& name) {
     p.decision_distance_m = 0.225F;
     p.action_limiters = true;
     p.collision_monitor = false;  // the paper's limiters only
+    p.start_align_deg = 60.0F;
     p.incremental_planner = false;
     p.max_closer_looks = 0;
     return p;

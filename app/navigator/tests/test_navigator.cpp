@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <memory>
+#include <string>
 
 #include "fastnav/host_sim/simulated_base.hpp"
 #include "fastnav/host_sim/world.hpp"
@@ -120,6 +121,35 @@ TEST_CASE("navigator: after a contact it backs up only over ground it has covere
   for (std::size_t i = 0; i < 35; ++i) min_x = std::min(min_x, t[i].x());
   CHECK(min_x > 0.68F + 0.25F);
   CHECK(min_x >= 1.0F - 0.03F);
+}
+
+TEST_CASE("navigator: at the start it turns on the spot to face its path before it drives") {
+  for (const char* name : {"fastnav", "m1"}) {
+    Run r(name);
+    r.base = std::make_unique<host_sim::SimulatedBase>(r.world, core::Pose2{{1.5F, 3.0F}, core::kPi / 2.0F});
+    REQUIRE(r.base->connect(0) == hal::BaseStatus::ok);
+    r.navigator = std::make_unique<nav::Navigator>(*r.base);
+    nav::NavigatorSetup setup;
+    const core::GridView view = r.known.view();
+    setup.known_map = &view;
+    setup.frame = r.known.frame();
+    setup.start = {{1.5F, 3.0F}, core::kPi / 2.0F};  // facing north, the goal due east
+    setup.goal = {6.5F, 3.0F};
+    setup.profile = r.profile;
+    REQUIRE(r.navigator->start(setup).empty());
+    float heading_when_moving = 0.0F;
+    for (int i = 0; i < 300 && !nav::is_terminal(r.navigator->step()); ++i) {
+      const core::Pose2 t = r.base->model().true_pose();
+      if ((t.position - setup.start.position).norm() > 0.02F) {
+        heading_when_moving = t.heading;
+        break;
+      }
+    }
+    INFO(name);
+    // fastnav faces the path within start_align_deg (15) first; the paper's M1 sets off at 60.
+    if (std::string(name) == "fastnav") CHECK(std::fabs(heading_when_moving) < core::deg_to_rad(20.0F));
+    else CHECK(std::fabs(heading_when_moving) > core::deg_to_rad(30.0F));
+  }
 }
 
 namespace {

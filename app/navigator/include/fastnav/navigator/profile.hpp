@@ -51,6 +51,9 @@ struct Profile {
   float accel_mps2 = 0.3F;
   float rot_accel_deg_s2 = 100.0F;
   float lookahead_m = 0.45F;
+  /// At the start of a run the robot turns on the spot until it faces its path within this,
+  /// so the front sonars sweep the way before it drives (60: the follower's usual threshold).
+  float start_align_deg = 15.0F;
   float goal_tolerance_m = 0.10F;
   // --- action limiters (ARIA's ArActionLimiterForwards and ArActionAvoidFront) ---
   bool action_limiters = true;
