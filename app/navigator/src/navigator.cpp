@@ -39,7 +39,7 @@ constexpr float kRobotRadius = 0.25F;
 constexpr float kRetraceToleranceM = 0.03F;  // a backup keeps this close to where the robot has been
 constexpr float kStartMoveM = 0.05F;         // until the robot has driven this far, it is starting
 constexpr float kMinBackupM = 0.1F;          // a shorter backup is not worth it
-constexpr std::size_t kMaxDoubtZones = 8;  // places a closer look forgets along the known way
+constexpr std::size_t kMaxDoubtZones = 8;    // places a closer look forgets along the known way
 constexpr float kNoRange = 1e30F;            // in_doubt() for a place, not an echo
 constexpr float kRecoveryTurnRate = core::deg_to_rad(60.0F);
 
@@ -117,7 +117,7 @@ class NavigatorImpl {
   int look_closer_count_ = 0;
   /// Where a closer look forgot what was sensed: there only near echoes may mark again, so a
   /// far, oblique echo (a door frame seen from across the room) cannot close the way before
-  /// the robot has come to look. At most the way's first blocked cell and the goal.
+  /// the robot has come to look. At most kMaxDoubtZones places along the way, and the goal.
   struct DoubtZone {
     core::Vec2 centre;
     float radius_m;
@@ -141,8 +141,10 @@ class NavigatorImpl {
   /// An echo at `point` from `range_m` away falls in a doubt zone and is too far to mark there.
   bool in_doubt(const core::Vec2& point, float range_m) const;
   void recover();
+  /// How far the robot may back up: along its heading's reverse while every point stays
+  /// within kRetraceToleranceM of its trajectory and off untraversable cells, at most the
+  /// profile's backup distance. O(samples x trajectory length).
   float safe_backup_m() const;
-  /// `v` capped by the collision monitor (when the profile has it on), keeping its sign.
   struct Motion {
     float v_mps, w_radps;
   };
@@ -421,10 +423,10 @@ bool NavigatorImpl::in_doubt(const core::Vec2& point, float range_m) const {
 }
 
 // No path in the sensed map. If the known map alone has one, only sensed obstacles block it,
-// and a sonar map can close a way the world leaves open: forget what was sensed where the way
-// is first blocked (and at the goal, if that is blocked), drive there and look again. A
-// bounded number of times: a real wall is sensed again each time, and then the goal is
-// reported unreachable.
+// and a sonar map can close a way the world leaves open: forget what was sensed at every place
+// that blocks the way (and at the goal, if that is blocked), where only near echoes may mark
+// again, then drive there and look. A bounded number of times: a real wall is sensed again
+// each time, and then the goal is reported unreachable.
 bool NavigatorImpl::look_closer(core::CellXY start) {
   if (look_closer_count_ >= setup_.profile.max_closer_looks) return false;
   if (!known_costmap_) {
@@ -474,9 +476,12 @@ void NavigatorImpl::start_recovery(RecoveryKind kind, const char* why) {
   recovery_from_ = pose_;
   // The rear has no sonars: back up only over ground the robot has just covered.
   backup_m_ = kind == RecoveryKind::no_path ? 0.0F : safe_backup_m();
-  if (backup_m_ >= kMinBackupM) trace("recover: back up %.2f m over covered ground", static_cast<double>(backup_m_));
-  if (backup_m_ >= kMinBackupM) recovery_step_ = RecoveryStep::backup;
-  else recovery_step_ = kind == RecoveryKind::contact ? RecoveryStep::done : RecoveryStep::rotate;
+  if (backup_m_ >= kMinBackupM) {
+    trace("recover: back up %.2f m over covered ground", static_cast<double>(backup_m_));
+    recovery_step_ = RecoveryStep::backup;
+  } else {
+    recovery_step_ = kind == RecoveryKind::contact ? RecoveryStep::done : RecoveryStep::rotate;
+  }
   recovery_step_since_ = now();
   turned_ = 0.0F;
   last_heading_ = pose_.heading;
