@@ -26,15 +26,6 @@ struct Closest {
   float distance = std::numeric_limits<float>::max();
 };
 
-/// The closest point to `r` on segment [a, b] (a degenerate segment is its start).
-Vec2 closest_on_segment(const Vec2& a, const Vec2& b, const Vec2& r) noexcept {
-  const Vec2 ab = b - a;
-  const float len2 = ab.squaredNorm();
-  if (len2 <= 0.0F) return a;
-  const float t = std::clamp((r - a).dot(ab) / len2, 0.0F, 1.0F);
-  return a + t * ab;
-}
-
 /// Forward-only search from segment `first`, over the segments that start within `window`
 /// of the end of segment `first` (along the path).
 Closest find_closest(std::span<const Vec2> path, std::size_t first, const Vec2& r, float window) noexcept {

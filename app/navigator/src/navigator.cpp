@@ -56,13 +56,6 @@ core::Pose2 relative_to(const core::Pose2& origin, const core::Pose2& pose) {
                      core::wrap_angle(pose.heading - origin.heading)};
 }
 
-float distance_to_segment(const core::Vec2& p, const core::Vec2& a, const core::Vec2& b) {
-  const core::Vec2 ab = b - a;
-  const float len2 = ab.squaredNorm();
-  const float t = len2 > 0.0F ? std::clamp((p - a).dot(ab) / len2, 0.0F, 1.0F) : 0.0F;
-  return (a + t * ab - p).norm();
-}
-
 enum class RecoveryStep : std::uint8_t { backup, rotate, done };
 enum class RecoveryKind : std::uint8_t { contact, no_progress, no_path };
 
@@ -504,7 +497,7 @@ float NavigatorImpl::safe_backup_m() const {
     if (view.at(setup_.frame.cell_of(at)) >= core::cost::inscribed) break;
     bool travelled = false;
     for (std::size_t i = 1; i < report_.trajectory.size() && !travelled; ++i)
-      travelled = distance_to_segment(at, report_.trajectory[i - 1], report_.trajectory[i]) <= kRetraceToleranceM;
+      travelled = (core::closest_on_segment(report_.trajectory[i - 1], report_.trajectory[i], at) - at).norm() <= kRetraceToleranceM;
     if (!travelled) break;
     safe = d;
   }

@@ -4,6 +4,7 @@
 // (the robot frame: +x forward, +y left). Fixed-size Eigen types only; nothing allocates and
 // every call is O(1).
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -28,6 +29,15 @@ struct Pose2 {
 };
 
 inline Vec2 direction(float heading) noexcept { return {std::cos(heading), std::sin(heading)}; }
+
+/// The closest point to `r` on segment [a, b] (a degenerate segment is its start). O(1).
+inline Vec2 closest_on_segment(const Vec2& a, const Vec2& b, const Vec2& r) noexcept {
+  const Vec2 ab = b - a;
+  const float len2 = ab.squaredNorm();
+  if (len2 <= 0.0F) return a;
+  const float t = std::clamp((r - a).dot(ab) / len2, 0.0F, 1.0F);
+  return a + t * ab;
+}
 
 /// A point given in the pose's frame, in the frame the pose is expressed in.
 inline Vec2 apply(const Pose2& pose, const Vec2& local) noexcept {
