@@ -44,6 +44,8 @@ if(FASTNAV_BUILD_TESTS)
   target_link_libraries(fastnav_test_hexlog PRIVATE fastnav_warnings)
 endif()
 
+# Fixed-size Eigen for the core; found here so every folder sees the same imported target.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 add_subdirectory(core)
 if(FASTNAV_BUILD_HOST)
   add_subdirectory(hal)

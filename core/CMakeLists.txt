@@ -1,5 +1,4 @@
 # The static core: no heap, no exceptions, no RTTI, no OS. Builds for Linux and arm-none-eabi.
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 add_library(fastnav_core STATIC
   src/planner.cpp
   src/sonar.cpp

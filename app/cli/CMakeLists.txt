@@ -4,6 +4,7 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(fastnav_cli STATIC
   src/cli.cpp
   src/names.cpp
+  src/robot_options.cpp
   src/stats.cpp
   src/workspace.cpp
   src/cmd_scen.cpp

@@ -1,16 +1,18 @@
 // ARIA's front safety actions on echo points (see action_limiter.hpp for the behaviour).
 #include "fastnav/core/action_limiter.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace fastnav::core {
 
-EchoPoints front_ring_echoes(const std::array<SonarReading, 8>& readings) noexcept {
+EchoPoints ring_echoes(std::span<const SonarMount> mounts, std::span<const SonarReading> readings) noexcept {
   EchoPoints out;
-  for (std::size_t i = 0; i < readings.size(); ++i) {
+  const std::size_t n = std::min({mounts.size(), readings.size(), EchoPoints::kCapacity});
+  for (std::size_t i = 0; i < n; ++i) {
     const SonarReading& r = readings[i];
     if (!r.echo || !std::isfinite(r.range_m) || r.range_m < 0.0F) continue;  // nothing heard
-    out.points[out.count] = apply(kPioneer2dxFrontRing[i].pose(), Vec2{r.range_m, 0.0F});
+    out.points[out.count] = apply(mounts[i].pose(), Vec2{r.range_m, 0.0F});
     out.sonar[out.count] = static_cast<std::uint8_t>(i);
     ++out.count;
   }

@@ -4,20 +4,27 @@ set(FASTNAV_PIONEER_PROTOCOL_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/packet.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/packet_reader.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/sip.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/config_reply.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/config_reply.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/robot_table.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/odometry.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/param_file.cpp)
 
-# The codec has no I/O and no heap; it depends on the standard library only, so the client,
-# the emulator in host_sim and a bare-metal image can all use it.
+# The codec and the robot table have no I/O and no heap; they depend on the core's types only,
+# so the client, the emulator in host_sim and a bare-metal image can all use them.
 add_library(fastnav_pioneer_protocol STATIC ${FASTNAV_PIONEER_PROTOCOL_SOURCES})
 add_library(fastnav::pioneer_protocol ALIAS fastnav_pioneer_protocol)
 target_include_directories(fastnav_pioneer_protocol PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_options(fastnav_pioneer_protocol PRIVATE -fno-exceptions -fno-rtti)
-target_link_libraries(fastnav_pioneer_protocol PRIVATE fastnav_warnings)
+target_link_libraries(fastnav_pioneer_protocol PUBLIC fastnav::core fastnav::hal PRIVATE fastnav_warnings)
 
 if(FASTNAV_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 include(cmake/fuzz_pioneer_packet.cmake)  # tests/fuzz/fuzz_pioneer_packet.cpp
+if(FASTNAV_BUILD_TESTS)
+  include(tests/param_file_tests.cmake)   # hal/pioneer/tests/test_param_file.cpp
+endif()
+include(cmake/fuzz_param_file.cmake)      # tests/fuzz/fuzz_param_file.cpp (after the packet target's clang check)
 
 # ---------------------------------------------------------------------------------------
 # The client backend: library `fastnav_pioneer` (src/client.cpp), added here later.
@@ -27,8 +34,8 @@ include(cmake/fuzz_pioneer_packet.cmake)  # tests/fuzz/fuzz_pioneer_packet.cpp
 # and reconnects). Host code: it may use threads and the heap.
 find_package(Threads REQUIRED)
 add_library(fastnav_pioneer STATIC
-  src/odometry.cpp
   src/session.cpp
+  src/param_choice.cpp
   src/pioneer_base.cpp)
 add_library(fastnav::pioneer ALIAS fastnav_pioneer)
 target_include_directories(fastnav_pioneer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -23,10 +23,20 @@ float clamp_positive(float value, float ceiling, float fallback) noexcept {
 }
 }  // namespace
 
+ModelParams model_params_for(const core::RobotDescription& robot) noexcept {
+  ModelParams p;
+  p.robot = robot;
+  p.limits.max_speed_mps = robot.limits.max_speed_mps;
+  p.limits.max_turn_rate_radps = core::deg_to_rad(robot.limits.max_turn_rate_deg_s);
+  p.max_speed_mps = p.limits.max_speed_mps;
+  p.max_turn_rate_radps = p.limits.max_turn_rate_radps;
+  return p;
+}
+
 PioneerModel::PioneerModel(const World& world, const core::Pose2& start, const ModelParams& params) noexcept
     : world_(&world),
       params_(params),
-      sonar_(params.sonar, params.seed),
+      sonar_(params.robot.sonars, params.sonar, params.seed),
       odometry_rng_(params.seed ^ 0x6F646F6DULL),  // a stream apart from the sonars'
       truth_(start),
       odometry_origin_(start),
@@ -60,7 +70,7 @@ void PioneerModel::command_wheels(float left_mps, float right_mps) noexcept {
   if (!motors_enabled_ || !std::isfinite(left_mps) || !std::isfinite(right_mps)) return;
   v_target_ = 0.5F * (left_mps + right_mps);
   rot_mode_ = RotationMode::velocity;
-  w_target_ = (right_mps - left_mps) / params_.wheel_track_m;
+  w_target_ = (right_mps - left_mps) / params_.robot.body.wheel_track_m;
   estopped_ = false;
 }
 
@@ -164,7 +174,7 @@ void PioneerModel::advance_to(hal::Micros t_us, hal::Micros substep_us) noexcept
 void PioneerModel::move(float dt_s) noexcept {
   const float turn = w_ * dt_s;
   const core::Vec2 travel = (v_ * dt_s) * core::direction(truth_.heading + 0.5F * turn);
-  const float radius = params_.footprint_radius_m;
+  const float radius = params_.robot.body.radius_m;
   stalled_ = false;
   front_bumpers_ = 0;
   rear_bumpers_ = 0;
@@ -217,7 +227,7 @@ void PioneerModel::integrate_odometry(float dt_s) noexcept {
     const float left = left_wheel_mps() * dt_s * (1.0F + params_.odometry_noise_sigma * odometry_rng_.normal());
     const float right = right_wheel_mps() * dt_s * (1.0F + params_.odometry_noise_sigma * odometry_rng_.normal());
     distance = 0.5F * (left + right);
-    turn = (right - left) / params_.wheel_track_m;
+    turn = (right - left) / params_.robot.body.wheel_track_m;
   }
   odometry_.position += distance * core::direction(odometry_.heading + 0.5F * turn);
   odometry_.heading = core::wrap_angle(odometry_.heading + turn);

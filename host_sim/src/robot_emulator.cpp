@@ -1,7 +1,7 @@
 #include "fastnav/host_sim/robot_emulator.hpp"
 
 #include "fastnav/pioneer/commands.hpp"
-#include "fastnav/pioneer/p2dx.hpp"
+#include "fastnav/pioneer/robot_params.hpp"
 #include "fastnav/pioneer/sip.hpp"
 #include "sip_from_model.hpp"
 
@@ -122,7 +122,7 @@ void RobotEmulator::handle_handshake(std::uint8_t command, bool bare, hal::Micro
       break;
     case LinkState::wait_sync2:
       if (sync(pioneer::Sync::sync2)) {
-        send(pioneer::encode_sync2_reply({options_.name, "Pioneer", "p2dx"}));
+        send(pioneer::encode_sync2_reply({options_.name, options_.robot.robot_class.view(), options_.robot.subclass.view()}));
         ++counters_.handshakes;
         state_ = LinkState::ready;
         return;
@@ -185,7 +185,9 @@ void RobotEmulator::handle_command(std::span<const std::uint8_t> payload, hal::M
     case Command::setv: if (need_integer()) m.set_max_speed(mm(v)); return;
     case Command::seto: m.reset_odometry(); return;
     case Command::setrv: if (need_integer()) m.set_max_turn_rate(deg(v)); return;
-    case Command::vel: if (need_integer()) m.command_velocity(mm(v)); return;
+    case Command::vel:  // in the robot's velocity unit (VelConvFactor mm/s), as ARIA sends it
+      if (need_integer()) m.command_velocity(static_cast<float>(pioneer::vel_to_mm_s(v, options_.robot)) * kMillimetre);
+      return;
     case Command::head: if (need_integer()) m.command_heading(deg(v)); return;
     case Command::dhead: if (need_integer()) m.command_turn_by(deg(v)); return;
     case Command::config: send_config(); return;
@@ -201,10 +203,10 @@ void RobotEmulator::handle_command(std::span<const std::uint8_t> payload, hal::M
         ++counters_.malformed_commands;
         return;
       }
-      const float unit = static_cast<float>(pioneer::kPioneer2dx.vel2_divisor_mm_s) * kMillimetre;
       const auto right = static_cast<std::int8_t>(payload[2]);
       const auto left = static_cast<std::int8_t>(payload[3]);
-      m.command_wheels(static_cast<float>(left) * unit, static_cast<float>(right) * unit);
+      m.command_wheels(static_cast<float>(pioneer::vel2_to_mm_s(left, options_.robot)) * kMillimetre,
+                       static_cast<float>(pioneer::vel2_to_mm_s(right, options_.robot)) * kMillimetre);
       return;
     }
     case Command::bumpstall:
@@ -230,7 +232,7 @@ void RobotEmulator::send(const pioneer::Frame& frame) noexcept {
 void RobotEmulator::send_sip() noexcept {
   std::array<SonarShot, kRingSonars> shots{};
   const std::size_t n = model_->take_sonar(shots);
-  const pioneer::Sip sip = sip_from_model(*model_, std::span<const SonarShot>{shots.data(), n});
+  const pioneer::Sip sip = sip_from_model(*model_, std::span<const SonarShot>{shots.data(), n}, options_.robot);
   send(pioneer::encode_sip(sip));
   ++counters_.sips_sent;
 }
@@ -240,6 +242,13 @@ void RobotEmulator::send_config() noexcept {
   const MotionLimits& top = m.params().limits;
   pioneer::ConfigReply c;
   c.name = options_.name;
+  c.robot_type = options_.robot.robot_class.view();
+  c.subtype = options_.robot.subclass.view();
+  const core::SonarRing& ring = m.params().robot.sonars;
+  c.front_sonar = ring.count > 0 ? 1 : 0;
+  c.rear_sonar = ring.has_rear() ? 1 : 0;
+  c.front_bumps = options_.robot.front_bumpers;
+  c.rear_bumps = options_.robot.rear_bumpers;
   c.rot_veltop = to_u16(rad_to_deg(top.max_turn_rate_radps));
   c.trans_veltop = to_u16(top.max_speed_mps * 1000.0F);
   c.rot_accel_top = to_u16(rad_to_deg(top.max_rot_accel_radps2));

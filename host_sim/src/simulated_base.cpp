@@ -4,6 +4,7 @@
 #include <array>
 
 #include "fastnav/host_sim/protocol_units.hpp"
+#include "sip_from_model.hpp"
 
 namespace fastnav::host_sim {
 
@@ -14,16 +15,30 @@ void copy_name(std::array<char, 32>& out, const char* text) noexcept {
 }
 }  // namespace
 
+namespace {
+ModelParams with_robot(ModelParams m, const pioneer::RobotParams& robot) noexcept {
+  const ModelParams own = model_params_for(robot.robot);
+  m.robot = own.robot;
+  m.limits.max_speed_mps = own.limits.max_speed_mps;
+  m.limits.max_turn_rate_radps = own.limits.max_turn_rate_radps;
+  m.max_speed_mps = std::min(m.max_speed_mps > 0.0F ? m.max_speed_mps : own.max_speed_mps, own.max_speed_mps);
+  m.max_turn_rate_radps = std::min(m.max_turn_rate_radps > 0.0F ? m.max_turn_rate_radps : own.max_turn_rate_radps, own.max_turn_rate_radps);
+  return m;
+}
+}  // namespace
+
 SimulatedBase::SimulatedBase(const World& world, const core::Pose2& start, const SimulatedBaseOptions& options)
-    : model_(world, start, options.model), options_(options) {
+    : model_(world, start, with_robot(options.model, options.robot)), options_(options) {
+  options_.model = model_.params();
   if (options_.substep_us <= 0) options_.substep_us = 10 * hal::kMicrosPerMilli;
   if (options_.sip_period_us < options_.substep_us) options_.sip_period_us = options_.substep_us;
-  state_.sonar_count = static_cast<std::uint8_t>(kRingSonars);
+  interpreter_.set_params(options_.robot);
 }
 
 hal::BaseStatus SimulatedBase::connect(hal::Micros /*timeout_us*/) {
   connected_ = true;
-  state_.sequence = 0;
+  state_ = hal::RobotState{};
+  interpreter_.reset();
   last_command_us_ = clock_.now_us();
   watchdog_tripped_ = false;
   model_.set_motors_enabled(true);  // as ARIA's handshake does: OPEN ... ENABLE 1
@@ -85,41 +100,22 @@ hal::BaseStatus SimulatedBase::poll(hal::RobotState& state, hal::Micros /*wait_u
 }
 
 void SimulatedBase::publish() noexcept {
-  const hal::Micros now = clock_.now_us();
-  hal::RobotState& s = state_;
-  s.stamp_us = now;
-  ++s.sequence;
-  const core::Pose2& odo = model_.odometry();
-  s.odometry.position = {quantised_position_m(odo.position.x()), quantised_position_m(odo.position.y())};
-  s.odometry.heading = core::wrap_angle(quantised_heading_rad(odo.heading));
-  s.left_wheel_mps = quantised_velocity_mps(model_.left_wheel_mps());
-  s.right_wheel_mps = quantised_velocity_mps(model_.right_wheel_mps());
-  for (hal::SonarSample& sample : s.sonars) sample.fresh = false;
   std::array<SonarShot, kRingSonars> shots{};
   const std::size_t n = model_.take_sonar(shots);
-  for (std::size_t i = 0; i < n; ++i) {
-    hal::SonarSample& sample = s.sonars[shots[i].number];
-    sample.range_m = quantised_range_m(shots[i].reading.range_m);
-    sample.stamp_us = now;
-    sample.fresh = true;
-  }
-  s.sonar_count = static_cast<std::uint8_t>(kRingSonars);
-  s.left_stall = model_.left_stall();
-  s.right_stall = model_.right_stall();
-  s.front_bumpers = model_.front_bumpers();
-  s.rear_bumpers = model_.rear_bumpers();
-  s.motors_enabled = model_.motors_enabled();
-  s.emergency_stopped = model_.emergency_stopped();
-  s.battery_v = static_cast<float>(battery_decivolts(model_.battery_v())) / 10.0F;
-  s.moving = model_.moving();
+  const pioneer::Sip sent = sip_from_model(model_, std::span<const SonarShot>{shots.data(), n}, options_.robot);
+  // Through the wire format and back, as a client reads it.
+  const pioneer::Frame frame = pioneer::encode_sip(sent);
+  pioneer::Sip sip{};
+  if (frame.empty() || pioneer::decode_sip(frame.payload(), sip) != pioneer::SipError::ok) return;
+  interpreter_.apply(sip, clock_.now_us(), state_);
 }
 
 hal::RobotIdentity SimulatedBase::identity() const {
   hal::RobotIdentity id;
   if (!connected_ && state_.sequence == 0) return id;
   copy_name(id.name, options_.name.c_str());
-  copy_name(id.robot_class, "Pioneer");
-  copy_name(id.subclass, "p2dx");
+  copy_name(id.robot_class, options_.robot.robot_class.view().data());
+  copy_name(id.subclass, options_.robot.subclass.view().data());
   return id;
 }
 

@@ -7,7 +7,8 @@
 namespace fastnav::host_sim {
 
 namespace {
-constexpr std::uint16_t kFrontSonarArray = 1U << 1;  // FLAGS bit 1: the only array a 2DX has
+// FLAGS bits 1-4: one per sonar array (bank of eight numbers) the robot has, while sonar is on.
+constexpr unsigned kFirstSonarArrayBit = 1;
 constexpr std::uint8_t kDigitalIdle = 0xFF;          // AMRISim: no input triggered, outputs high
 constexpr std::uint8_t kNoTemperature = 0x81;        // -127: no temperature sensor
 
@@ -17,31 +18,35 @@ std::int16_t rot_vel_decidegrees(float w_radps) noexcept {
 }
 }  // namespace
 
-pioneer::Sip sip_from_model(const PioneerModel& model, std::span<const SonarShot> shots) noexcept {
+pioneer::Sip sip_from_model(const PioneerModel& model, std::span<const SonarShot> shots,
+                            const pioneer::RobotParams& params) noexcept {
   pioneer::Sip sip;
   const core::Pose2& odo = model.odometry();
   sip.moving = model.moving();
-  sip.xpos = pioneer::wrap_position(position_counts(odo.position.x()));
-  sip.ypos = pioneer::wrap_position(position_counts(odo.position.y()));
-  sip.thpos = heading_units(odo.heading);
-  sip.left_vel = velocity_units(model.left_wheel_mps());
-  sip.right_vel = velocity_units(model.right_wheel_mps());
+  sip.xpos = pioneer::wrap_position(position_counts(odo.position.x(), params));
+  sip.ypos = pioneer::wrap_position(position_counts(odo.position.y(), params));
+  sip.thpos = heading_units(odo.heading, params);
+  sip.left_vel = velocity_units(model.left_wheel_mps(), params);
+  sip.right_vel = velocity_units(model.right_wheel_mps(), params);
   sip.battery = battery_decivolts(model.battery_v());
   std::uint16_t stall = 0;
   if (model.left_stall()) stall |= pioneer::Sip::kLeftStall;
   if (model.right_stall()) stall |= pioneer::Sip::kRightStall;
   stall = static_cast<std::uint16_t>(stall | ((model.rear_bumpers() & 0x7FU) << 1) | ((model.front_bumpers() & 0x7FU) << 9));
   sip.stall_bumpers = stall;
-  sip.control = heading_units(model.rotation_mode() == RotationMode::heading ? model.heading_setpoint_rad() : odo.heading);
+  sip.control = heading_units(model.rotation_mode() == RotationMode::heading ? model.heading_setpoint_rad() : odo.heading, params);
   std::uint16_t flags = 0;
   if (model.motors_enabled()) flags |= pioneer::Sip::kMotorsEnabled;
-  if (model.sonar_enabled()) flags |= kFrontSonarArray;
+  if (model.sonar_enabled()) {
+    const std::size_t banks = (model.params().robot.sonars.count + 7U) / 8U;
+    for (std::size_t b = 0; b < banks && b < 4; ++b) flags = static_cast<std::uint16_t>(flags | (1U << (kFirstSonarArrayBit + b)));
+  }
   if (model.emergency_stopped()) flags |= pioneer::Sip::kEstop;
   sip.flags = flags;
   std::size_t n = 0;
   for (const SonarShot& shot : shots) {
     if (n == sip.sonars.size()) break;
-    sip.sonars[n++] = pioneer::SonarField{shot.number, range_units(shot.reading.range_m)};
+    sip.sonars[n++] = pioneer::SonarField{shot.number, range_units(shot.reading.range_m, params)};
   }
   sip.sonar_count = static_cast<std::uint8_t>(n);
 

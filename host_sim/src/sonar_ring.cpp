@@ -2,17 +2,22 @@
 
 namespace fastnav::host_sim {
 
-SonarRing::SonarRing(const core::SonarParams& params, std::uint64_t seed) noexcept : params_(params), rng_(seed) {}
+SonarRing::SonarRing(const core::SonarRing& ring, const core::SonarParams& params, std::uint64_t seed) noexcept
+    : ring_(ring), params_(params), rng_(seed) {}
 
 void SonarRing::advance(hal::Micros dt_us, const World& world, const core::Pose2& robot) noexcept {
   if (!enabled_ || dt_us <= 0) return;
   since_fire_us_ += dt_us;
   while (since_fire_us_ >= cycle_us_) {
     since_fire_us_ -= cycle_us_;
-    const core::Pose2 sensor = core::compose(robot, core::kPioneer2dxFrontRing[next_].pose());
-    latest_[next_] = core::simulate_sonar(world.view(), world.frame(), sensor, params_, rng_);
-    fired_at_[next_] = ++shots_;
-    next_ = static_cast<std::uint8_t>((next_ + 1U) % kRingSonars);
+    for (std::size_t bank = 0; bank < ring_.count; bank += kSonarBank) {
+      const std::size_t n = bank + next_;
+      if (n >= ring_.count || !ring_.present[n]) continue;
+      const core::Pose2 sensor = core::compose(robot, ring_.units[n].pose());
+      latest_[n] = core::simulate_sonar(world.view(), world.frame(), sensor, params_, rng_);
+      fired_at_[n] = ++shots_;
+    }
+    next_ = static_cast<std::uint8_t>((next_ + 1U) % kSonarBank);
   }
 }
 
@@ -24,7 +29,7 @@ std::size_t SonarRing::pending() const noexcept {
 
 std::size_t SonarRing::take(std::span<SonarShot> out) noexcept {
   std::size_t written = 0;
-  // Selection by firing order: at most 8 pending, so a quadratic pick is cheapest.
+  // Selection by firing order: at most 32 pending, so a quadratic pick is cheapest.
   while (written < out.size()) {
     std::size_t pick = kRingSonars;
     for (std::size_t i = 0; i < kRingSonars; ++i) {

@@ -17,7 +17,7 @@ using Bytes = std::vector<std::uint8_t>;
 
 struct EmulatorRig {
   World world = World::room(8.0F, 6.0F, 0.1F);
-  PioneerModel model{world, core::Pose2{world.centre_m(), 0.0F}, ModelParams{}};
+  PioneerModel model{world, core::Pose2{world.centre_m(), 0.0F}, model_params_for(pioneer::pioneer_2dx().robot)};
   StreamPair link;
   RobotEmulator emulator{model, link.robot};
   hal::Micros now = 0;

@@ -2,7 +2,7 @@
 #include <cmath>
 
 #include "emulator_rig.hpp"
-#include "fastnav/pioneer/p2dx.hpp"
+#include "fastnav/pioneer/robot_table.hpp"
 
 using namespace fastnav;
 using namespace fastnav::host_sim;
@@ -28,7 +28,7 @@ TEST_CASE("emulator: VEL drives the model and the SIPs report it", "[emulator][c
   CHECK(sip.moving);
   CHECK(sip.left_vel == 300);
   CHECK(sip.right_vel == 300);
-  const double x_mm = pioneer::counts_to_mm(sip.xpos);
+  const double x_mm = pioneer::counts_to_mm(sip.xpos, pioneer::pioneer_2dx());
   CHECK(x_mm == Approx(rig.model.odometry().position.x() * 1000.0F).margin(1.0));
   CHECK(x_mm > 350.0);
   rig.send(encode_command(Command::vel, -200));
@@ -49,11 +49,11 @@ TEST_CASE("emulator: RVEL - HEAD and DHEAD turn the model", "[emulator][commands
   rig.send(encode_command(Command::head, 90));
   rig.run_for_ms(4000);
   sip = last_sip(rig);
-  CHECK(pioneer::heading_to_rad(sip.thpos) == Approx(core::deg_to_rad(90.0F)).margin(0.01));
-  CHECK(sip.control == pioneer::rad_to_heading(core::deg_to_rad(90.0F)));
+  CHECK(pioneer::heading_to_rad(sip.thpos, pioneer::pioneer_2dx()) == Approx(core::deg_to_rad(90.0F)).margin(0.01));
+  CHECK(sip.control == pioneer::rad_to_heading(core::deg_to_rad(90.0F), pioneer::pioneer_2dx()));
   rig.send(encode_command(Command::dhead, -45));
   rig.run_for_ms(4000);
-  CHECK(pioneer::heading_to_rad(last_sip(rig).thpos) == Approx(core::deg_to_rad(45.0F)).margin(0.01));
+  CHECK(pioneer::heading_to_rad(last_sip(rig).thpos, pioneer::pioneer_2dx()) == Approx(core::deg_to_rad(45.0F)).margin(0.01));
 }
 
 TEST_CASE("emulator: VEL2 packs the right wheel in the low byte - the left in the high byte", "[emulator][commands]") {
@@ -122,9 +122,10 @@ TEST_CASE("emulator: SONAR - SONARCYCLE and BUMPSTALL", "[emulator][commands]") 
   rig.run_for_ms(1000);
   std::vector<pioneer::Sip> sips = EmulatorRig::sips(rig.received());
   REQUIRE(sips.size() >= 9);
-  for (std::size_t i = 1; i < sips.size(); ++i) CHECK((sips[i].sonar_count == 2 || sips[i].sonar_count == 3));
+  // A 40 ms cycle fires a front and a rear sonar (p2dx.p's two arrays): 4 or 6 in 100 ms.
+  for (std::size_t i = 1; i < sips.size(); ++i) CHECK((sips[i].sonar_count == 4 || sips[i].sonar_count == 6));
   const pioneer::Sip& s = sips.back();
-  for (std::size_t i = 0; i < s.sonar_count; ++i) CHECK(s.sonars[i].number < 8);
+  for (std::size_t i = 0; i < s.sonar_count; ++i) CHECK(s.sonars[i].number < 16);
 
   rig.send(encode_command(Command::sonar, 0));
   rig.run_for_ms(110);
@@ -142,7 +143,7 @@ TEST_CASE("emulator: SONAR - SONARCYCLE and BUMPSTALL", "[emulator][commands]") 
   rig.run_for_ms(210);
   rig.received();
   rig.run_for_ms(100);
-  CHECK(last_sip(rig).sonar_count == 5);
+  CHECK(last_sip(rig).sonar_count == 10);  // five cycles of two
 
   rig.send(encode_command(Command::bumpstall, 3));
   rig.service_now();

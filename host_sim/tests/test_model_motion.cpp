@@ -121,11 +121,11 @@ TEST_CASE("model: VEL2 sets the wheel speeds", "[model]") {
   run_for(m, 3.0F);
   CHECK(m.left_wheel_mps() == Approx(0.2F).margin(1e-4));
   CHECK(m.right_wheel_mps() == Approx(0.4F).margin(1e-4));
-  CHECK(m.rot_velocity_radps() == Approx(0.2F / m.params().wheel_track_m).margin(1e-4));
+  CHECK(m.rot_velocity_radps() == Approx(0.2F / m.params().robot.body.wheel_track_m).margin(1e-4));
 }
 
 TEST_CASE("model: with the motors disabled commands are ignored and nothing moves", "[model]") {
-  PioneerModel m(room(), middle());  // power-on: motors off
+  PioneerModel m(room(), middle(), p2dx_params());  // power-on: motors off
   REQUIRE_FALSE(m.motors_enabled());
   m.command_velocity(0.5F);
   m.command_rot_velocity(deg(30.0F));

@@ -17,9 +17,11 @@ const World& cluttered() {
   return w;
 }
 
+// A 2DX with its front ring only (numbers 0..7), as the paper's robot.
 ModelParams noiseless() {
   ModelParams p = motors_on();
   p.sonar.noise_sigma_m = 0.0F;
+  p.robot.sonars.count = 8;
   return p;
 }
 }  // namespace
@@ -33,7 +35,7 @@ TEST_CASE("sonar: each reading is core::cast_sonar from its ring mount (noise of
   for (std::size_t i = 0; i < 8; ++i) {
     INFO("sonar " << i);
     CHECK(shots[i].number == i);
-    const core::Pose2 sensor = core::compose(pose, core::kPioneer2dxFrontRing[i].pose());
+    const core::Pose2 sensor = core::compose(pose, pioneer::pioneer_2dx().robot.sonars.units[i].pose());
     const core::SonarReading truth = core::cast_sonar(cluttered().view(), cluttered().frame(), sensor, m.params().sonar);
     CHECK(shots[i].reading.range_m == truth.range_m);
     CHECK(shots[i].reading.echo == truth.echo);
@@ -76,6 +78,7 @@ TEST_CASE("sonar: SONAR 0 stops the firing and SONAR 1 resumes it", "[model][son
 TEST_CASE("sonar: the noise is seeded", "[model][sonar]") {
   auto ranges = [](std::uint64_t seed) {
     ModelParams p = motors_on();
+    p.robot.sonars.count = 8;
     p.seed = seed;
     PioneerModel m(cluttered(), core::Pose2{{3.3F, 2.4F}, 0.3F}, p);
     run_for(m, 0.32F);
@@ -87,4 +90,42 @@ TEST_CASE("sonar: the noise is seeded", "[model][sonar]") {
   };
   CHECK(ranges(3) == ranges(3));
   CHECK(ranges(3) != ranges(4));
+}
+
+TEST_CASE("sonar: a ring of several arrays fires one sonar of each bank of eight per cycle", "[model][sonar]") {
+  ModelParams p = motors_on();  // the 2DX with its rear ring: 16 sonars, two arrays
+  p.sonar.noise_sigma_m = 0.0F;
+  REQUIRE(p.robot.sonars.count == 16);
+  const core::Pose2 pose{{3.3F, 2.4F}, 0.3F};
+  PioneerModel m(cluttered(), pose, p);
+  run_for(m, 0.1F);  // fired at 40 and 80 ms: 0 and 8, then 1 and 9
+  std::array<SonarShot, 32> shots{};
+  REQUIRE(m.take_sonar(shots) == 4);
+  CHECK(shots[0].number == 0);
+  CHECK(shots[1].number == 8);
+  CHECK(shots[2].number == 1);
+  CHECK(shots[3].number == 9);
+  run_for(m, 0.22F);  // the whole ring by 320 ms
+  REQUIRE(m.take_sonar(shots) == 12);
+  for (std::size_t i = 0; i < 12; ++i) {
+    const core::SonarMount& mount = p.robot.sonars.units[shots[i].number];  // the robot stands still
+    const core::SonarReading truth =
+        core::cast_sonar(cluttered().view(), cluttered().frame(), core::compose(pose, mount.pose()), m.params().sonar);
+    CHECK(shots[i].reading.range_m == truth.range_m);
+  }
+}
+
+TEST_CASE("sonar: numbers without a transducer never fire (powerbot's placeholders)", "[model][sonar]") {
+  ModelParams p = model_params_for(pioneer::find_model("powerbot")->robot);
+  p.motors_enabled = true;
+  PioneerModel m(cluttered(), core::Pose2{{3.0F, 3.0F}, 0.0F}, p);
+  run_for(m, 2.0F);
+  std::array<SonarShot, 32> shots{};
+  const std::size_t n = m.take_sonar(shots);
+  CHECK(n == 28);
+  for (std::size_t i = 0; i < n; ++i) {
+    CHECK(shots[i].number != 7);
+    CHECK(shots[i].number != 15);
+    CHECK(shots[i].number != 23);
+  }
 }

@@ -5,17 +5,18 @@
 #include "alloc_counter.hpp"
 #include "fastnav/host_sim/robot_emulator.hpp"
 #include "fastnav/host_sim/simulated_base.hpp"
+#include "fastnav/pioneer/robot_table.hpp"
 
 using namespace fastnav;
 using namespace fastnav::host_sim;
 
 TEST_CASE("no allocation: model steps, including stall and sonar firing", "[alloc]") {
   const World world = World::room(8.0F, 6.0F, 0.1F);
-  ModelParams p;
+  ModelParams p = model_params_for(pioneer::pioneer_2dx().robot);
   p.motors_enabled = true;
   p.odometry_noise_sigma = 0.01F;
   PioneerModel m(world, core::Pose2{{1.0F, 3.0F}, core::kPi}, p);
-  std::array<SonarShot, 8> shots{};
+  std::array<SonarShot, kRingSonars> shots{};
   fastnav::test::start_counting();
   m.command_velocity(0.5F);
   m.command_turn_by(0.05F);  // HEAD/DHEAD work in the odometry frame
@@ -65,7 +66,7 @@ class FixedStream final : public hal::ByteStream {
 
 TEST_CASE("no allocation: emulator service with the handshake - commands and SIPs", "[alloc]") {
   const World world = World::room(8.0F, 6.0F, 0.1F);
-  PioneerModel model(world, core::Pose2{world.centre_m(), 0.0F});
+  PioneerModel model(world, core::Pose2{world.centre_m(), 0.0F}, model_params_for(pioneer::pioneer_2dx().robot));
   FixedStream stream;
   RobotEmulator emulator(model, stream);
   for (std::uint8_t sync = 0; sync < 3; ++sync) stream.push(pioneer::encode_command(sync).view());

@@ -4,7 +4,7 @@
 #include <string_view>
 
 #include "fastnav/host_sim/simulated_base.hpp"
-#include "fastnav/pioneer/p2dx.hpp"
+#include "fastnav/pioneer/robot_table.hpp"
 
 using namespace fastnav;
 using namespace fastnav::host_sim;
@@ -49,7 +49,7 @@ TEST_CASE("simulated base: not connected until connect() - then a Pioneer p2dx",
   CHECK(s.stamp_us == 100 * hal::kMicrosPerMilli);
   CHECK(base.clock().now_us() == 100 * hal::kMicrosPerMilli);
   CHECK(s.motors_enabled);
-  CHECK(s.sonar_count == 8);
+  CHECK(s.sonar_count == 16);  // p2dx.p's ring: front and rear
   CHECK(s.battery_v == Approx(12.5F));
   base.disconnect();
   CHECK(base.poll(s, 0) == hal::BaseStatus::not_connected);
@@ -69,15 +69,15 @@ TEST_CASE("simulated base: drives - and reports in the protocol's units", "[simu
       CHECK(sonar.stamp_us == s.stamp_us);
       CHECK(is_multiple(sonar.range_m, 0.268));
     }
-    CHECK((fresh == 2 || fresh == 3));  // 40 ms cycle, 100 ms SIPs
+    CHECK((fresh == 4 || fresh == 6));  // 40 ms cycle, one front and one rear sonar each, 100 ms SIPs
   }
   CHECK(s.moving);
   CHECK(is_multiple(s.odometry.position.x(), 0.84));
   CHECK(is_multiple(s.odometry.position.y(), 0.84));
   CHECK(s.odometry.position.x() > 0.4F);
-  CHECK(s.left_wheel_mps == Approx(0.3F - 0.05F * base.model().params().wheel_track_m).margin(0.001));
+  CHECK(s.left_wheel_mps == Approx(0.3F - 0.05F * base.model().params().robot.body.wheel_track_m).margin(0.001));
   CHECK(is_multiple(s.left_wheel_mps, 1.0));
-  const float units = s.odometry.heading / static_cast<float>(pioneer::kAngleUnitRad);
+  const float units = s.odometry.heading / static_cast<float>(pioneer::pioneer_2dx().heading_unit_rad());
   CHECK(std::fabs(units - std::round(units)) < 1e-2F);
   CHECK(s.odometry.heading == Approx(base.model().odometry().heading).margin(0.002));
 }

@@ -19,19 +19,21 @@ if(NOT TARGET fastnav::navigator)
   endblock()
 endif()
 
+add_subdirectory(${PROJECT_SOURCE_DIR}/targets/linux_board ${CMAKE_BINARY_DIR}/targets/linux_board)
 set(_cli ${PROJECT_SOURCE_DIR}/app/cli)
 set(_maps ${PROJECT_SOURCE_DIR}/app/maps)
 add_executable(fastnav-arm
   main.cpp
   ${_cli}/src/cmd_run.cpp
   ${_cli}/src/cmd_probe.cpp
+  ${_cli}/src/robot_options.cpp
   ${_cli}/src/profile_overrides.cpp
   ${_cli}/src/stats.cpp
   ${_maps}/src/movingai.cpp
   ${_maps}/src/file_bytes.cpp)
 target_include_directories(fastnav-arm PRIVATE ${_cli}/include ${_cli}/src ${_maps}/include ${_maps}/src)
 target_link_libraries(fastnav-arm PRIVATE
-  fastnav::navigator fastnav::pioneer fastnav::posix fastnav::hal fastnav::core
+  fastnav::navigator fastnav_linux_board fastnav::pioneer fastnav::posix fastnav::hal fastnav::core
   CLI11::CLI11 nlohmann_json::nlohmann_json fastnav_warnings)
 
 # Under qemu-user (a cross build) or natively (an Arm machine): fastnav-arm against the host

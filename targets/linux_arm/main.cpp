@@ -11,6 +11,8 @@
 
 #include "commands.hpp"
 #include "fastnav/pioneer/pioneer_base.hpp"
+#include "pioneer_robot.hpp"
+#include "robot_options.hpp"
 #include "fastnav/posix/clock.hpp"
 #include "fastnav/posix/robot_address.hpp"
 
@@ -20,7 +22,7 @@ using namespace fastnav;
 
 constexpr hal::Micros kTcpConnectTimeout = 3 * hal::kMicrosPerSecond;
 
-cli::OpenedRobot open_pioneer(const std::string& text, const hal::Clock& clock) {
+cli::OpenedRobot open_pioneer(const std::string& text, const cli::RobotChoice& choice, const hal::Clock& clock) {
   cli::OpenedRobot out;
   auto address = posix::parse_robot_address(text);
   if (!address) {
@@ -34,10 +36,11 @@ cli::OpenedRobot open_pioneer(const std::string& text, const hal::Clock& clock) 
     if (!link) return {nullptr, link.error()};
     return {std::move(link).value(), {}};
   };
-  pioneer::BaseConfig config;
+  std::optional<pioneer::BaseConfig> config = linux_board::base_config(choice, out);
+  if (!config) return out;
   // ARIA's radio-modem string, for the serial-to-radio bridges some Pioneers carry.
-  config.session.send_modem_preamble = std::holds_alternative<posix::SerialAddress>(where);
-  auto base = std::make_unique<pioneer::PioneerBase>(std::move(opener), clock, config);
+  config->session.send_modem_preamble = std::holds_alternative<posix::SerialAddress>(where);
+  auto base = std::make_unique<pioneer::PioneerBase>(std::move(opener), clock, std::move(*config));
   pioneer::PioneerBase* raw = base.get();
   out.diagnostics = [raw] {
     const pioneer::BaseHealth h = raw->health();
@@ -48,7 +51,7 @@ cli::OpenedRobot open_pioneer(const std::string& text, const hal::Clock& clock) 
     if (!h.last_error.empty()) d += ", last error: " + h.last_error;
     return d;
   };
-  out.base = std::move(base);
+  linux_board::attach(out, std::move(base), choice);
   return out;
 }
 
@@ -69,7 +72,9 @@ int main(int argc, char** argv) {
   static const posix::MonotonicClock clock;
   cli::Platform platform;
   platform.clock = &clock;
-  platform.open_robot = [](const std::string& address) { return open_pioneer(address, clock); };
+  platform.open_robot = [](const std::string& address, const cli::RobotChoice& choice) {
+    return open_pioneer(address, choice, clock);
+  };
   platform.sleep = [](hal::Micros us) { posix::sleep_us(us); };
   // No simulator, bridge or telemetry reader on the onboard computer: the commands that
   // need them are the host tool's.
@@ -83,6 +88,7 @@ int main(int argc, char** argv) {
   pr->add_option("--robot", probe.robot, "tcp:HOST:PORT (MobileSim, AMRISim, fastnav-robot-sim: port 8101) or serial:DEVICE[@BAUD]")
       ->required()
       ->option_text("ADDRESS");
+  cli::add_robot_choice(*pr, probe.robot_choice);
   pr->add_option("--seconds", probe.seconds, "seconds to watch the SIPs (default 3)")
       ->check(number_in(0.1, 3600.0, "a number of seconds from 0.1 to 3600"));
   pr->add_flag("--drive", probe.drive, "then drive 200 mm/s for 2 s, turn 20 deg/s for 2 s, stop, and report the odometry change");
@@ -93,6 +99,7 @@ int main(int argc, char** argv) {
   std::string start_text, goal_text;
   auto* ru = app.add_subcommand("run", "the navigation controller on a real link: a Pioneer, MobileSim/AMRISim or fastnav-robot-sim");
   ru->add_option("--robot", run_args.robot, "tcp:HOST:PORT or serial:DEVICE[@BAUD]")->required()->option_text("ADDRESS");
+  cli::add_robot_choice(*ru, run_args.robot_choice);
   ru->add_option("--map", run_args.map, "the known map, a Moving AI .map file")->required()->option_text("FILE");
   ru->add_option("--resolution", run_args.resolution_m, "metres per map cell (default 0.1)")
       ->check(number_in(0.01, 10.0, "a cell size from 0.01 to 10 m"));

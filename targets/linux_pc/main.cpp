@@ -20,6 +20,8 @@
 #include "fastnav/host_sim/simulated_base.hpp"
 #include "fastnav/host_sim/world.hpp"
 #include "fastnav/pioneer/pioneer_base.hpp"
+#include "fastnav/pioneer/robot_table.hpp"
+#include "pioneer_robot.hpp"
 #include "fastnav/posix/clock.hpp"
 #include "fastnav/posix/pty_endpoint.hpp"
 #include "fastnav/posix/robot_address.hpp"
@@ -33,11 +35,13 @@ namespace {
 
 constexpr fastnav::hal::Micros kTcpConnectTimeout = 3 * fastnav::hal::kMicrosPerSecond;
 
-fastnav::cli::OpenedRobot open_pioneer_over_can(const std::string& text, const fastnav::hal::Clock& clock);
+fastnav::cli::OpenedRobot open_pioneer_over_can(const std::string& text, const fastnav::cli::RobotChoice& choice,
+                                                const fastnav::hal::Clock& clock);
 
-fastnav::cli::OpenedRobot open_pioneer(const std::string& text, const fastnav::hal::Clock& clock) {
+fastnav::cli::OpenedRobot open_pioneer(const std::string& text, const fastnav::cli::RobotChoice& choice,
+                                       const fastnav::hal::Clock& clock) {
   using namespace fastnav;
-  if (text.rfind("can:", 0) == 0 || text.rfind("udpcan:", 0) == 0) return open_pioneer_over_can(text, clock);
+  if (text.rfind("can:", 0) == 0 || text.rfind("udpcan:", 0) == 0) return open_pioneer_over_can(text, choice, clock);
   cli::OpenedRobot out;
   auto address = posix::parse_robot_address(text);
   if (!address) {
@@ -51,11 +55,12 @@ fastnav::cli::OpenedRobot open_pioneer(const std::string& text, const fastnav::h
     if (!link) return {nullptr, link.error()};
     return {std::move(link).value(), {}};
   };
-  pioneer::BaseConfig config;
+  std::optional<pioneer::BaseConfig> config = linux_board::base_config(choice, out);
+  if (!config) return out;
   // ARIA's radio-modem string: harmless for a robot (it skips bytes before a header) and
   // needed by the serial-to-radio bridges some Pioneers carry.
-  config.session.send_modem_preamble = std::holds_alternative<posix::SerialAddress>(where);
-  auto base = std::make_unique<pioneer::PioneerBase>(std::move(opener), clock, config);
+  config->session.send_modem_preamble = std::holds_alternative<posix::SerialAddress>(where);
+  auto base = std::make_unique<pioneer::PioneerBase>(std::move(opener), clock, std::move(*config));
   pioneer::PioneerBase* raw = base.get();
   out.diagnostics = [raw] {
     const pioneer::BaseHealth h = raw->health();
@@ -66,7 +71,7 @@ fastnav::cli::OpenedRobot open_pioneer(const std::string& text, const fastnav::h
     if (!h.last_error.empty()) d += ", last error: " + h.last_error;
     return d;
   };
-  out.base = std::move(base);
+  linux_board::attach(out, std::move(base), choice);
   return out;
 }
 
@@ -168,7 +173,8 @@ fastnav::bridge::OpenedStream open_can_link(const fastnav::bridge::LinkEndpoint&
 }
 
 /// `--robot can:IFACE[:TXID:RXID]` or `udpcan:...`: the Pioneer client over ISO-TP.
-fastnav::cli::OpenedRobot open_pioneer_over_can(const std::string& text, const fastnav::hal::Clock& clock) {
+fastnav::cli::OpenedRobot open_pioneer_over_can(const std::string& text, const fastnav::cli::RobotChoice& choice,
+                                                const fastnav::hal::Clock& clock) {
   using namespace fastnav;
   cli::OpenedRobot out;
   auto parsed = bridge::parse_link_endpoint(text);
@@ -183,13 +189,15 @@ fastnav::cli::OpenedRobot open_pioneer_over_can(const std::string& text, const f
     out.error = probe.error();
     return out;
   }
+  std::optional<pioneer::BaseConfig> config = linux_board::base_config(choice, out);
+  if (!config) return out;
   auto last = std::make_shared<std::function<bridge::LinkStats()>>();
   pioneer::LinkOpener opener = [where, &clock, last]() -> pioneer::OpenedLink {
     bridge::OpenedStream s = open_can_link(where, clock);
     *last = s.stats;
     return {std::move(s.stream), s.error};
   };
-  auto base = std::make_unique<pioneer::PioneerBase>(std::move(opener), clock);
+  auto base = std::make_unique<pioneer::PioneerBase>(std::move(opener), clock, std::move(*config));
   pioneer::PioneerBase* raw = base.get();
   out.diagnostics = [raw, last] {
     const pioneer::BaseHealth h = raw->health();
@@ -203,7 +211,7 @@ fastnav::cli::OpenedRobot open_pioneer_over_can(const std::string& text, const f
     if (!h.last_error.empty()) d += ", last error: " + h.last_error;
     return d;
   };
-  out.base = std::move(base);
+  linux_board::attach(out, std::move(base), choice);
   return out;
 }
 
@@ -516,7 +524,14 @@ int main(int argc, char** argv) {
   static const fastnav::posix::MonotonicClock clock;
   fastnav::cli::Platform platform;
   platform.clock = &clock;
-  platform.open_robot = [](const std::string& address) { return open_pioneer(address, clock); };
+  platform.open_robot = [](const std::string& address, const fastnav::cli::RobotChoice& choice) {
+    return open_pioneer(address, choice, clock);
+  };
+  platform.robot_model = [](const std::string& name) -> std::optional<fastnav::core::RobotDescription> {
+    const fastnav::pioneer::RobotParams* p = fastnav::pioneer::find_model(name);
+    if (p == nullptr) return std::nullopt;
+    return p->robot;
+  };
   platform.sleep = [](fastnav::hal::Micros us) { fastnav::posix::sleep_us(us); };
   platform.open_simulator = open_simulator;
   platform.open_bridge = [](const fastnav::cli::BridgeRequest& r) { return open_bridge(r, clock); };

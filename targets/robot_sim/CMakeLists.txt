@@ -6,4 +6,4 @@ add_executable(fastnav-robot-sim
   options.cpp
   serve.cpp)
 target_link_libraries(fastnav-robot-sim PRIVATE
-  fastnav::host_sim fastnav::posix CLI11::CLI11 fastnav_warnings)
+  fastnav::host_sim fastnav::pioneer fastnav::posix CLI11::CLI11 fastnav_warnings)

@@ -8,6 +8,8 @@
 
 #include "fastnav/host_sim/world.hpp"
 #include "fastnav/host_sim/world_file.hpp"
+#include "fastnav/pioneer/param_choice.hpp"
+#include "fastnav/pioneer/robot_table.hpp"
 #include "options.hpp"
 #include "serve.hpp"
 
@@ -56,21 +58,29 @@ int main(int argc, char** argv) {
 
   core::Pose2 start{world->centre_m(), 0.0F};
   if (o.has_start) start = core::Pose2{{o.start_x_m, o.start_y_m}, core::deg_to_rad(o.start_heading_deg)};
-  host_sim::ModelParams params;
+  const pioneer::RobotParams* robot = pioneer::find_model(o.model);
+  if (robot == nullptr)
+    return fail(2, "fastnav-robot-sim: --model '" + o.model + "' is not a model of the robot table (" + pioneer::model_names() + ")");
+  pioneer::RobotParams reported = *robot;
+  if (!o.subclass.empty()) reported.subclass = pioneer::ModelName(o.subclass);
+  host_sim::ModelParams params = host_sim::model_params_for(robot->robot);
   params.seed = o.seed;
   const std::string where = metres(start.position.x(), start.position.y());
   if (!world->contains(start.position)) {
     return fail(2, "fastnav-robot-sim: --start " + where + " is outside the world, which spans (0, 0) to " +
                        metres(world->size_m().x(), world->size_m().y()) + " m");
   }
-  if (!world->disc_free(start.position, params.footprint_radius_m)) {
-    return fail(2, "fastnav-robot-sim: --start " + where + " puts the robot's 250 mm footprint in an obstacle");
+  if (!world->disc_free(start.position, params.robot.body.radius_m)) {
+    return fail(2, "fastnav-robot-sim: --start " + where + " puts the " + o.model + "'s " +
+                       std::to_string(static_cast<int>(params.robot.body.radius_m * 1000.0F + 0.5F)) +
+                       " mm footprint in an obstacle");
   }
   host_sim::PioneerModel model(*world, start, params);
 
   install_signals();
   robot_sim::ServeSettings settings;
   settings.emulator.name = o.name;
+  settings.emulator.robot = reported;
   settings.realtime_factor = o.realtime_factor;
   settings.quiet = o.quiet;
   settings.stop = &g_stop;

@@ -39,7 +39,7 @@ ParsedOptions parse_options(int argc, char** argv) {
   Options o;
   std::string tcp, start;
   double resolution = 0.1;
-  CLI::App app{"fastnav-robot-sim: a simulated Pioneer 2DX (ARCOS protocol) on TCP or a pty"};
+  CLI::App app{"fastnav-robot-sim: a simulated Pioneer-family robot (ARCOS protocol; a Pioneer 2DX by default) on TCP or a pty"};
   auto* tcp_opt = app.add_option("--tcp", tcp, "serve TCP at HOST:PORT (default 127.0.0.1:8101; port 0 picks one)");
   auto* pty_opt = app.add_option("--pty", o.pty_link, "create a pty with a symlink at LINK and serve it");
   tcp_opt->excludes(pty_opt);
@@ -49,6 +49,12 @@ ParsedOptions parse_options(int argc, char** argv) {
   app.add_option("--realtime-factor", o.realtime_factor, "simulated seconds per wall-clock second (default 1)");
   app.add_option("--seed", o.seed, "seed of the sonar and odometry noise (default 1)");
   app.add_option("--name", o.name, "robot name in the SYNC2 and CONFIG replies");
+  app.add_option("--model", o.model,
+                 "the model emulated, a subclass of the robot table (default p2dx): its SYNC2 names, factors, body, "
+                 "sonar ring and CONFIG")
+      ->option_text("NAME");
+  app.add_option("--subclass", o.subclass, "report this subclass in SYNC2 instead of the model's (a robot fastnav may not know)")
+      ->option_text("NAME");
   app.add_flag("--quiet", o.quiet, "log nothing but the listening line");
   try {
     app.parse(argc, argv);
@@ -76,6 +82,7 @@ ParsedOptions parse_options(int argc, char** argv) {
   if (o.name.empty() || o.name.find('\0') != std::string::npos || o.name.size() > 31) {
     return bad("--name must be 1 to 31 characters");
   }
+  if (o.subclass.find('\0') != std::string::npos || o.subclass.size() > 31) return bad("--subclass must be at most 31 characters");
   return {o, 0, {}};
 }
 

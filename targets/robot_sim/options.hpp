@@ -19,6 +19,8 @@ struct Options {
   double realtime_factor = 1.0;
   std::uint64_t seed = 1;
   std::string name = "fastnav-robot-sim";
+  std::string model = "p2dx";      ///< the robot table's subclass emulated
+  std::string subclass;            ///< reported in SYNC2 instead of the model's (empty: the model's)
   bool quiet = false;
 };
 

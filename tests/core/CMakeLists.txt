@@ -13,6 +13,10 @@ add_executable(core_tests
   test_compact_planner.cpp   # the microcontroller variants against the originals
   test_compact_costmap.cpp
   test_swept_disc.cpp)
+# The tests' sonar ring is the 2DX's from the Pioneer robot table (static data over the core).
+set(_robot_table ${PROJECT_SOURCE_DIR}/hal/pioneer/src/robot_table.cpp)
+target_sources(core_tests PRIVATE ${_robot_table})
+target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/hal/pioneer/include)
 target_link_libraries(core_tests PRIVATE fastnav_test_main fastnav::core Catch2::Catch2 fastnav_warnings)
 catch_discover_tests(core_tests TEST_PREFIX "core: ")
 
@@ -23,6 +27,8 @@ add_executable(core_alloc_tests
   test_no_alloc.cpp
   test_compact_no_alloc.cpp
   alloc_counter.cpp)
+target_sources(core_alloc_tests PRIVATE ${_robot_table})
+target_include_directories(core_alloc_tests PRIVATE ${PROJECT_SOURCE_DIR}/hal/pioneer/include)
 target_link_libraries(core_alloc_tests PRIVATE fastnav_test_main fastnav::core Catch2::Catch2 fastnav_warnings)
 target_link_options(core_alloc_tests PRIVATE
   "LINKER:--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free,--wrap=aligned_alloc,--wrap=posix_memalign")

@@ -12,6 +12,7 @@
 #include <limits>
 #include <vector>
 
+#include "front_ring.hpp"
 #include "fastnav/core/compact_costmap.hpp"
 #include "fastnav/core/costmap.hpp"
 #include "fastnav/core/sonar.hpp"
@@ -176,7 +177,7 @@ TEST_CASE("compact costmap: sonar episodes, bumper marks and forgotten discs, up
                         6.2831853F * noise.uniform()};
       const bool small = step % 4 == 3;  // an overflowing change list now and then
       CellSpan occ = small ? small_occ_changes.span() : occ_changes.span();
-      for (const SonarMount& m : kPioneer2dxFrontRing) {
+      for (const SonarMount& m : test::front_ring()) {
         const Pose2 sensor = compose(robot, m.pose());
         occupancy.integrate(frame, sensor, simulate_sonar(world.view(), frame, sensor, sonar, noise), sonar, occ);
       }

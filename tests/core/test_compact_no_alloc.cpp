@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "alloc_counter.hpp"
+#include "front_ring.hpp"
 #include "fastnav/core/compact_costmap.hpp"
 #include "fastnav/core/compact_planner.hpp"
 #include "fastnav/core/sonar.hpp"
@@ -48,7 +49,7 @@ TEST_CASE("no-alloc: the compact planner and costmap allocate nothing", "[alloc]
   for (int sweep = 0; sweep < 20; ++sweep) {
     const Pose2 robot{Vec2{2.5F, 1.0F}, 1.5F};
     CellSpan occ = occ_changes.span();
-    for (const SonarMount& mount : kPioneer2dxFrontRing) {
+    for (const SonarMount& mount : test::front_ring()) {
       const Pose2 sensor = compose(robot, mount.pose());
       occupancy.integrate(frame, sensor, simulate_sonar(world.view(), frame, sensor, sonar, rng), sonar, occ);
     }

@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "front_ring.hpp"
 #include "fastnav/core/costmap.hpp"
 #include "fastnav/core/planner.hpp"
 
@@ -83,7 +84,7 @@ TEST_CASE("costmap: sensed obstacles come and go incrementally, exactly as a reb
     }
     const Pose2 robot{Vec2{0.8F + 1.5F * rng.uniform(), 1.0F + 2.0F * rng.uniform()}, -0.6F + 1.2F * rng.uniform()};
     CellSpan occ = occ_changes.span();
-    for (const SonarMount& m : kPioneer2dxFrontRing) {
+    for (const SonarMount& m : test::front_ring()) {
       const Pose2 sensor = compose(robot, m.pose());
       occupancy.integrate(frame, sensor, simulate_sonar(world.view(), frame, sensor, sonar, rng), sonar, occ);
     }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "front_ring.hpp"
 #include "fastnav/core/action_limiter.hpp"
 
 using namespace fastnav::core;
@@ -125,13 +126,13 @@ TEST_CASE("limiter: avoid_front slows and turns away from the nearer side") {
 TEST_CASE("limiter: sonar readings become echo points at the mounts; max-range readings none") {
   std::array<SonarReading, 8> readings{};
   for (SonarReading& r : readings) r = SonarReading{5.0F, false};  // nothing heard anywhere
-  CHECK(front_ring_echoes(readings).count == 0);
+  CHECK(ring_echoes(test::front_ring(), readings).count == 0);
 
   readings[0] = SonarReading{0.5F, true};   // straight left
   readings[3] = SonarReading{1.0F, true};   // 10 deg left of ahead
   readings[5] = SonarReading{std::numeric_limits<float>::quiet_NaN(), true};
   readings[6] = SonarReading{-0.1F, true};
-  const EchoPoints e = front_ring_echoes(readings);
+  const EchoPoints e = ring_echoes(test::front_ring(), readings);
   REQUIRE(e.count == 2);
   CHECK(e.sonar[0] == 0);
   CHECK(e.points[0].x() == Approx(0.069F));
@@ -144,7 +145,7 @@ TEST_CASE("limiter: sonar readings become echo points at the mounts; max-range r
   // Sonar 4 (10 deg right) at 0.5 m lands in the box: the limiter sees it through the span.
   readings = {};
   readings[4] = SonarReading{0.5F, true};
-  const EchoPoints ahead_right = front_ring_echoes(readings);
+  const EchoPoints ahead_right = ring_echoes(test::front_ring(), readings);
   const float x = 0.166F + 0.5F * std::cos(deg_to_rad(10.0F));
   CHECK(front_box_distance(ahead_right.span(), kDefaults) == Approx(x - kFront));
   CHECK(avoid_front(ahead_right.span(), kDefaults).turn == Turn::left);

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "alloc_counter.hpp"
+#include "front_ring.hpp"
 #include "fastnav/core/planner.hpp"
 #include "fastnav/core/dstar_lite.hpp"
 #include "fastnav/core/costmap.hpp"
@@ -275,7 +276,7 @@ TEST_CASE("no-alloc: sonar casting and simulation allocate nothing", "[alloc]") 
   float checksum = 0.0F;
   start_counting();
   for (int sweep = 0; sweep < 50; ++sweep) {
-    for (const SonarMount& mount : kPioneer2dxFrontRing) {
+    for (const SonarMount& mount : test::front_ring()) {
       const Pose2 sensor = compose(robot, mount.pose());
       checksum += cast_sonar(room.view(), frame, sensor, params).range_m;
       checksum += simulate_sonar(room.view(), frame, sensor, params, rng).range_m;
@@ -301,7 +302,7 @@ TEST_CASE("no-alloc: integrating sonar readings into the occupancy grid allocate
   for (int sweep = 0; sweep < 50; ++sweep) {
     const Pose2 robot{Vec2{2.0F + 0.05F * static_cast<float>(sweep), 3.0F}, 0.1F};
     CellSpan span = changes.span();
-    for (const SonarMount& mount : kPioneer2dxFrontRing) {
+    for (const SonarMount& mount : test::front_ring()) {
       const Pose2 sensor = compose(robot, mount.pose());
       updated += occupancy.integrate(frame, sensor, simulate_sonar(room.view(), frame, sensor, params, rng), params, span);
     }
@@ -330,7 +331,7 @@ TEST_CASE("no-alloc: building and updating the costmap allocates nothing", "[all
   for (int sweep = 0; sweep < 30; ++sweep) {
     const Pose2 robot{Vec2{2.0F, 2.5F}, 0.0F};
     CellSpan occ = occ_changes.span();
-    for (const SonarMount& mount : kPioneer2dxFrontRing) {
+    for (const SonarMount& mount : test::front_ring()) {
       const Pose2 sensor = compose(robot, mount.pose());
       occupancy.integrate(frame, sensor, simulate_sonar(world.view(), frame, sensor, sonar, rng), sonar, occ);
     }
@@ -379,7 +380,7 @@ TEST_CASE("no-alloc: path following and the safety actions allocate nothing", "[
   for (const FollowResult& r : stops) statuses |= 1U << static_cast<unsigned>(r.status);
   for (unsigned s = 0; s <= static_cast<unsigned>(FollowStatus::bad_params); ++s) (void)to_string(static_cast<FollowStatus>(s));
 
-  const EchoPoints echoes = front_ring_echoes(readings);
+  const EchoPoints echoes = ring_echoes(test::front_ring(), readings);
   const LimiterParams limits;
   const float box_distance = front_box_distance(echoes.span(), limits);
   const float limited = forward_speed_limit(echoes.span(), 0.5F, limits);

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "front_ring.hpp"
 #include "fastnav/core/sonar.hpp"
 
 using namespace fastnav::core;
@@ -26,7 +27,7 @@ TEST_CASE("geometry: poses compose, angles wrap, frames map cells") {
   const Vec2 p = apply(robot, Vec2{0.5F, 0.0F});  // half a metre ahead of a robot facing +y
   CHECK(p.x() == Approx(1.0F).margin(1e-6));
   CHECK(p.y() == Approx(2.5F));
-  const Pose2 sensor = compose(robot, kPioneer2dxFrontRing[0].pose());  // the left-most sonar
+  const Pose2 sensor = compose(robot, test::front_ring()[0].pose());  // the left-most sonar
   CHECK(sensor.position.x() == Approx(1.0F - 0.136F));
   CHECK(sensor.position.y() == Approx(2.0F + 0.069F));
   CHECK(std::fabs(wrap_angle(sensor.heading - kPi)) < 1e-5F);  // facing -x, the robot's left
@@ -38,9 +39,9 @@ TEST_CASE("geometry: the Pioneer 2DX front ring is the one in PROTOCOL.md") {
   const float expected[8][3] = {{69, 136, 90},  {114, 119, 50},  {148, 78, 30},   {166, 27, 10},
                                 {166, -27, -10}, {148, -78, -30}, {114, -119, -50}, {69, -136, -90}};
   for (std::size_t i = 0; i < 8; ++i) {
-    CHECK(kPioneer2dxFrontRing[i].x_m * 1000.0F == Approx(expected[i][0]));
-    CHECK(kPioneer2dxFrontRing[i].y_m * 1000.0F == Approx(expected[i][1]));
-    CHECK(kPioneer2dxFrontRing[i].heading_rad == Approx(deg_to_rad(expected[i][2])));
+    CHECK(test::front_ring()[i].x_m * 1000.0F == Approx(expected[i][0]));
+    CHECK(test::front_ring()[i].y_m * 1000.0F == Approx(expected[i][1]));
+    CHECK(test::front_ring()[i].heading_rad == Approx(deg_to_rad(expected[i][2])));
   }
 }
 

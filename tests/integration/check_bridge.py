@@ -95,7 +95,7 @@ def tunnel(fastnav, robot_sim):
     if p.returncode != 0:
         fail("probe through the bridges failed", p)
     j = json.loads(p.stdout)
-    if not (j["connected"] and j["subclass"] == "p2dx" and 9.0 <= j["sip_hz"] <= 11.0 and j["sonars"] == list(range(8))):
+    if not (j["connected"] and j["subclass"] == "p2dx" and 9.0 <= j["sip_hz"] <= 11.0 and j["sonars"] == list(range(16))):
         fail(f"probe through the bridges: {j}", p)
     if not (300.0 <= j["drive_dx_mm"] <= 470.0 and 32.0 <= j["drive_dtheta_deg"] <= 46.0):
         fail(f"the drive through the bridges is not the 200 mm/s x 2 s drive: {j}", p)

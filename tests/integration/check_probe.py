@@ -66,8 +66,11 @@ def check_drive(p, where):
         fail("connected to a p2dx named fastnav-robot-sim expected", p)
     if not 9.0 <= j["sip_hz"] <= 11.0:
         fail(f"SIPs every 100 ms expected, got {j['sip_hz']} Hz", p)
-    if j["sonars"] != list(range(8)):
-        fail(f"the eight front sonars expected, got {j['sonars']}", p)
+    if j["sonars"] != list(range(16)):
+        fail(f"the sixteen sonars of p2dx.p's front and rear rings expected, got {j['sonars']}", p)
+    if "model" in j and (j["model"] != "p2dx" or j["sonar_count"] != 16 or j["dist_conv"] != 0.84
+                         or j["params_source"] != "built-in" or not j["config"] or j["config"]["trans_vel_max"] != 2200):
+        fail("the p2dx's built-in parameters and the robot's CONFIG expected", p)
     # 200 mm/s for 2 s with the acceleration ramps, then the stop: about 0.35-0.45 m; 20 deg/s
     # for 2 s: about 40 deg. The exact values depend on the ramps; the bounds on the physics.
     if not 300.0 <= j["drive_dx_mm"] <= 470.0:

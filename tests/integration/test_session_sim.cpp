@@ -24,7 +24,7 @@ using hal::kMicrosPerSecond;
 struct Rig {
   explicit Rig(float width_m = 8.0F, float height_m = 6.0F, core::Vec2 start = {2.0F, 3.0F})
       : world(host_sim::World::room(width_m, height_m)),
-        model(world, core::Pose2{start, 0.0F}),
+        model(world, core::Pose2{start, 0.0F}, host_sim::model_params_for(pioneer::pioneer_2dx().robot)),
         emulator(model, wire.robot()),
         session(std::make_unique<pioneer::PioneerSession>(wire.client(), clock, pioneer::SessionConfig{})) {
     wire.tick = [this](hal::Micros now) {
@@ -67,7 +67,7 @@ TEST_CASE("session: handshake, OPEN and the first SIP against the emulator") {
   CHECK(rig.emulator.state() == host_sim::LinkState::open);
   const hal::RobotState& s = rig.session->state();
   CHECK(s.sequence == 1);
-  CHECK(s.sonar_count == 8);
+  CHECK(s.sonar_count == 16);  // p2dx.p: front and rear rings
   CHECK_FALSE(s.motors_enabled);
   CHECK(s.battery_v == Approx(12.5F).margin(0.11F));
   // Within one second every sonar of the ring has reported once at least.

@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 #include "names.hpp"
+#include "robot_options.hpp"
 
 namespace fastnav::cli {
 namespace {
@@ -100,13 +101,14 @@ int run(int argc, char** argv, const Platform& platform) {
       ->check(CLI::IsMember({"room", "office"}));
   o->add_option("--seed", occ.seed, "seed of the sonar noise");
   o->add_flag("--json", occ.json, "print one JSON object");
-  o->callback([&] { rc = occupancy_eval_command(occ); });
+  o->callback([&] { rc = occupancy_eval_command(occ, platform); });
 
   ProbeArgs probe;
   auto* pr = app.add_subcommand("probe", "connect to a robot, report its identity, SIP rate and sonars; --drive moves it a little");
   pr->add_option("--robot", probe.robot, "tcp:HOST:PORT (MobileSim, AMRISim, fastnav-robot-sim: port 8101) or serial:DEVICE[@BAUD]")
       ->required()
       ->option_text("ADDRESS");
+  add_robot_choice(*pr, probe.robot_choice);
   pr->add_option("--seconds", probe.seconds, "seconds to watch the SIPs (default 3)")
       ->check(number_in(0.1, 3600.0, "a number of seconds from 0.1 to 3600"));
   pr->add_flag("--drive", probe.drive, "then drive 200 mm/s for 2 s, turn 20 deg/s for 2 s, stop, and report the odometry change");
@@ -164,6 +166,7 @@ int run(int argc, char** argv, const Platform& platform) {
   std::string start_text, goal_text;
   auto* ru = app.add_subcommand("run", "the navigation controller on a real link: a Pioneer, MobileSim/AMRISim or fastnav-robot-sim");
   ru->add_option("--robot", run_args.robot, "tcp:HOST:PORT or serial:DEVICE[@BAUD]")->required()->option_text("ADDRESS");
+  add_robot_choice(*ru, run_args.robot_choice);
   ru->add_option("--map", run_args.map, "the known map, a Moving AI .map file")->required()->option_text("FILE");
   ru->add_option("--resolution", run_args.resolution_m, "metres per map cell (default 0.1)")
       ->check(number_in(0.01, 10.0, "a cell size from 0.01 to 10 m"));

@@ -67,7 +67,7 @@ struct Scorer {
 
 }  // namespace
 
-int occupancy_eval_command(const OccupancyEvalArgs& args) {
+int occupancy_eval_command(const OccupancyEvalArgs& args, const Platform& platform) {
   if (args.world != "room" && args.world != "office") {
     std::fprintf(stderr, "fastnav occupancy-eval: unknown world '%s' (room, office)\n", args.world.c_str());
     return 2;
@@ -88,11 +88,18 @@ int occupancy_eval_command(const OccupancyEvalArgs& args) {
   core::Random rng(args.seed);
   std::vector<double> micros;
 
+  // The 2DX's front ring (numbers 0..7 of its model).
+  const std::optional<core::RobotDescription> p2dx = platform.robot_model ? platform.robot_model("p2dx") : std::nullopt;
+  if (!p2dx || p2dx->sonars.count < 8) {
+    std::fprintf(stderr, "fastnav occupancy-eval: this build has no Pioneer 2DX model\n");
+    return 2;
+  }
+  const core::SonarRing& ring = p2dx->sonars;
   auto sweep = [&](const core::Pose2& robot) {
     core::SonarReading readings[8];
     core::Pose2 sensors[8];
     for (std::size_t k = 0; k < 8; ++k) {
-      sensors[k] = core::compose(robot, core::kPioneer2dxFrontRing[k].pose());
+      sensors[k] = core::compose(robot, ring.units[k].pose());
       readings[k] = core::simulate_sonar(truth->view(), frame, sensors[k], sonar, rng);
     }
     const auto t0 = std::chrono::steady_clock::now();

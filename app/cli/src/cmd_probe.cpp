@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <set>
 #include <string>
 
@@ -26,6 +27,7 @@ struct ProbeReport {
   bool drove = false;
   double dx_mm = 0.0, dy_mm = 0.0, dtheta_deg = 0.0;
   std::string diagnostics;
+  std::optional<RobotModelReport> model;
 
   double sip_hz() const { return sip_seconds > 0.0 && sips > 1 ? (sips - 1) / sip_seconds : 0.0; }
 };
@@ -73,6 +75,25 @@ void print(const ProbeReport& r, const ProbeArgs& a) {
       j["drive_dtheta_deg"] = nullptr;
     }
     if (!r.diagnostics.empty()) j["link"] = r.diagnostics;
+    if (r.model) {
+      const RobotModelReport& m = *r.model;
+      j["model"] = m.model;
+      j["params_source"] = m.params_source;
+      j["dist_conv"] = m.dist_conv;
+      j["angle_conv"] = m.angle_conv;
+      j["vel_conv"] = m.vel_conv;
+      j["range_conv"] = m.range_conv;
+      j["diff_conv"] = m.diff_conv;
+      j["vel2_divisor"] = m.vel2_divisor;
+      j["sonar_count"] = m.sonar_count;
+      nlohmann::json config = nlohmann::json::object();
+      for (std::size_t i = 0; i < m.config.size(); ++i) {
+        const auto& [key, value] = m.config[i];
+        if (m.config_is_number(i)) config[key] = std::stoll(value);
+        else config[key] = value.substr(1, value.size() - 2);
+      }
+      j["config"] = m.has_config ? config : nlohmann::json(nullptr);
+    }
     std::printf("%s\n", j.dump().c_str());
     return;
   }
@@ -83,6 +104,18 @@ void print(const ProbeReport& r, const ProbeArgs& a) {
   std::printf("probe %s: connected\n", a.robot.c_str());
   std::printf("  robot     name '%s', class '%s', subclass '%s'\n", r.identity.name.data(),
               r.identity.robot_class.data(), r.identity.subclass.data());
+  if (r.model) {
+    const RobotModelReport& m = *r.model;
+    std::printf("  model     %s (%s): DistConv %g, AngleConv %g, VelConv %g, RangeConv %g, DiffConv %g, Vel2Div %d, %d sonars\n",
+                m.model.c_str(), m.params_source.c_str(), m.dist_conv, m.angle_conv, m.vel_conv, m.range_conv, m.diff_conv,
+                m.vel2_divisor, m.sonar_count);
+    if (!m.has_config) std::printf("  CONFIG    none (the robot did not answer CONFIG)\n");
+    else {
+      std::printf("  CONFIG   ");
+      for (const auto& [key, value] : m.config) std::printf(" %s=%s", key.c_str(), value.c_str());
+      std::printf("\n");
+    }
+  }
   std::printf("  SIPs      %u in %.2f s: %.2f Hz\n", r.sips, r.sip_seconds, r.sip_hz());
   std::printf("  sonars   ");
   for (int n : r.sonars) std::printf(" %d", n);
@@ -97,7 +130,7 @@ void print(const ProbeReport& r, const ProbeArgs& a) {
 }  // namespace
 
 int probe_command(const ProbeArgs& a, const Platform& p) {
-  OpenedRobot opened = p.open_robot(a.robot);
+  OpenedRobot opened = p.open_robot(a.robot, a.robot_choice);
   if (!opened.base) {
     std::fprintf(stderr, "fastnav probe: %s\n", opened.error.c_str());
     return opened.bad_address ? 2 : 1;
@@ -107,11 +140,16 @@ int probe_command(const ProbeArgs& a, const Platform& p) {
   const hal::BaseStatus c = robot.connect(kConnectTimeout);
   if (c != hal::BaseStatus::ok) {
     r.error = std::string(hal::to_string(c)) + (opened.diagnostics ? ": " + opened.diagnostics() : "");
+    if (c == hal::BaseStatus::refused)
+      std::fprintf(stderr,
+                   "fastnav probe: %s; pass --robot-params FILE (an ARIA .p file) or --robot-model NAME to say what it is\n",
+                   opened.last_error ? opened.last_error().c_str() : "the robot was refused");
     print(r, a);
     return 1;
   }
   r.connected = true;
   r.identity = robot.identity();
+  if (opened.model_report) r.model = opened.model_report();
 
   hal::RobotState state{};
   hal::Micros first = -1, last = -1;

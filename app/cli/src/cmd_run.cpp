@@ -31,6 +31,7 @@ class StateTap final : public hal::RobotBase {
     return s;
   }
   hal::RobotIdentity identity() const override { return base_.identity(); }
+  core::RobotDescription description() const override { return base_.description(); }
   void disconnect() override { base_.disconnect(); }
   const hal::RobotState& last() const noexcept { return last_; }
 
@@ -91,12 +92,19 @@ int run_command(const RunArgs& a, const Platform& platform) {
     std::fprintf(stderr, "fastnav run: --telemetry-hz needs --telemetry\n");
     return 2;
   }
-  OpenedRobot opened = platform.open_robot(a.robot);
+  OpenedRobot opened = platform.open_robot(a.robot, a.robot_choice);
   if (!opened.base) {
     std::fprintf(stderr, "fastnav run: %s\n", opened.error.c_str());
     return opened.bad_address ? 2 : 1;
   }
   const hal::BaseStatus c = opened.base->connect(kConnectTimeout);
+  if (c == hal::BaseStatus::refused) {
+    std::fprintf(stderr,
+                 "fastnav run: %s refused: %s; pass --robot-params FILE (an ARIA .p file) or --robot-model NAME to say "
+                 "what it is\n",
+                 a.robot.c_str(), opened.last_error ? opened.last_error().c_str() : "unknown robot");
+    return 1;
+  }
   if (c != hal::BaseStatus::ok) {
     std::fprintf(stderr, "fastnav run: cannot connect to %s: %s%s%s\n", a.robot.c_str(), hal::to_string(c),
                  opened.diagnostics ? ": " : "", opened.diagnostics ? opened.diagnostics().c_str() : "");
@@ -119,6 +127,9 @@ int run_command(const RunArgs& a, const Platform& platform) {
     opened.base->disconnect();
     return 2;
   }
+  // A profile faster than the robot is clamped to the robot's limits: say so.
+  for (const std::string& line : navigator.report().profile_clamped)
+    std::fprintf(stderr, "fastnav run: profile clamped to the robot: %s\n", line.c_str());
   const auto publish = [&] {
     if (!telemetry) return;
     hal::TelemetryRecord record;
@@ -137,6 +148,7 @@ int run_command(const RunArgs& a, const Platform& platform) {
   }
   const nav::NavReport& r = navigator.report();
   const core::Pose2 pose = navigator.pose();
+  const std::string model = opened.model_report ? opened.model_report().model : std::string();
   opened.base->disconnect();
   if (telemetry) telemetry->close();  // the final record goes out first
   const Summary cycle = summarize(r.cycle_us);
@@ -152,7 +164,9 @@ int run_command(const RunArgs& a, const Platform& platform) {
                      {"final_x_m", pose.position.x()},
                      {"final_y_m", pose.position.y()},
                      {"cycle_p99_us", cycle.p99},
-                     {"robot", a.robot}};
+                     {"robot", a.robot},
+                     {"model", model},
+                     {"profile_clamped", r.profile_clamped}};
     if (telemetry) {
       j["telemetry"] = a.telemetry;
       j["telemetry_records"] = telemetry->records();

@@ -39,13 +39,14 @@ struct OccupancyEvalArgs {
   std::uint64_t seed = 1;
   bool json = false;
 };
-int occupancy_eval_command(const OccupancyEvalArgs& args);
+int occupancy_eval_command(const OccupancyEvalArgs& args, const Platform& platform);
 
 struct ProbeArgs {
   std::string robot;     ///< tcp:HOST:PORT or serial:DEVICE[@BAUD]
   double seconds = 3.0;  ///< how long to watch the SIPs before driving
   bool drive = false;
   bool json = false;
+  RobotChoice robot_choice;  ///< --robot-model, --robot-params
 };
 int probe_command(const ProbeArgs& args, const Platform& platform);
 
@@ -85,6 +86,7 @@ struct RunArgs {
   bool trace = false;
   std::string telemetry;    ///< telemetry endpoint, or empty
   double telemetry_hz = 0;  ///< 0: one record per control cycle
+  RobotChoice robot_choice;  ///< --robot-model, --robot-params
 };
 int run_command(const RunArgs& args, const Platform& platform);
 

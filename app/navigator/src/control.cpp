@@ -23,8 +23,11 @@ core::FollowerParams follower_params(const Profile& p) {
   return f;
 }
 
-core::LimiterParams limiter_params(const Profile& p) {
+core::LimiterParams limiter_params(const Profile& p, const core::RobotBody& body) {
   core::LimiterParams l;
+  l.robot_radius_m = body.radius_m;
+  l.robot_width_m = body.width_m;
+  l.robot_front_m = body.radius_m;  // the disc model, as the planner's
   l.stop_distance_m = p.stop_distance_m;
   l.slow_distance_m = p.slow_distance_m;
   l.slow_speed_mps = p.slow_speed_mps;
@@ -36,14 +39,14 @@ core::LimiterParams limiter_params(const Profile& p) {
 
 }  // namespace
 
-Control::Control(const Profile& profile) : profile_(profile) {}
+Control::Control(const Profile& profile, const core::RobotDescription& robot) : profile_(profile), robot_(robot) {}
 
 void Control::reset_path() { progress_ = 0; }
 
 Command Control::follow(const core::Pose2& pose, std::span<const core::Vec2> path, const hal::RobotState& state,
                         float dt_s, bool starting) {
   const core::Velocity current{0.5F * (state.left_wheel_mps + state.right_wheel_mps),
-                               (state.right_wheel_mps - state.left_wheel_mps) / kWheelTrackM};
+                               state.turn_rate_radps};
   core::FollowerParams params = follower_params(profile_);
   if (starting) params.rotate_in_place_rad = std::min(params.rotate_in_place_rad, core::deg_to_rad(profile_.start_align_deg));
   const core::FollowResult r = core::follow_path(pose, path, progress_, current, dt_s, params);
@@ -54,14 +57,16 @@ Command Control::follow(const core::Pose2& pose, std::span<const core::Vec2> pat
 Command Control::limit(const Command& wanted, const hal::RobotState& state, hal::Micros now_us,
                        float distance_to_goal_m) {
   if (!profile_.action_limiters) return wanted;
-  std::array<core::SonarReading, 8> readings{};
-  for (std::size_t i = 0; i < readings.size() && i < state.sonar_count; ++i) {
+  std::array<core::SonarReading, core::kMaxSonars> readings{};
+  const core::SonarRing& ring = robot_.sonars;
+  const std::size_t n = std::min<std::size_t>(state.sonar_count, ring.count);
+  for (std::size_t i = 0; i < n; ++i) {
     const hal::SonarSample& s = state.sonars[i];
-    const bool current = s.stamp_us >= 0 && now_us - s.stamp_us <= kCurrentReading;
+    const bool current = ring.present[i] && s.stamp_us >= 0 && now_us - s.stamp_us <= kCurrentReading;
     readings[i] = core::SonarReading{s.range_m, current && s.range_m < profile_.sonar_max_range_m - 0.05F};
   }
-  const core::EchoPoints echoes = core::front_ring_echoes(readings);
-  core::LimiterParams params = limiter_params(profile_);
+  const core::EchoPoints echoes = core::ring_echoes(ring.mounts(), std::span<const core::SonarReading>{readings.data(), n});
+  core::LimiterParams params = limiter_params(profile_, robot_.body);
   if (distance_to_goal_m < params.slow_distance_m)
     params.stop_distance_m = std::min(params.stop_distance_m, std::max(0.05F, 0.5F * distance_to_goal_m));
   Command out = wanted;

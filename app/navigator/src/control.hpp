@@ -4,14 +4,11 @@
 #include <span>
 
 #include "fastnav/core/geometry.hpp"
+#include "fastnav/core/robot.hpp"
 #include "fastnav/hal/robot_base.hpp"
 #include "fastnav/navigator/profile.hpp"
 
 namespace fastnav::nav::detail {
-
-/// Pioneer 2DX wheel track as ARCOS reports speeds: turn rate = (right - left) / track
-/// (p2dx.p DiffConvFactor 0.0056 per mm: 2 / 5.6 m).
-inline constexpr float kWheelTrackM = 2.0F / 5.6F;
 
 struct Command {
   float v_mps = 0.0F;
@@ -22,7 +19,8 @@ struct Command {
 
 class Control {
  public:
-  explicit Control(const Profile& profile);
+  /// `robot`: the body (wheel track, width and radius for the limiters) and the sonar ring.
+  Control(const Profile& profile, const core::RobotDescription& robot);
   /// Forgets the progress along the old path (a new path was adopted).
   void reset_path();
   /// Pure pursuit along `path` (map frame, metres) from `pose`, limited by the profile's
@@ -39,6 +37,7 @@ class Control {
 
  private:
   Profile profile_;
+  core::RobotDescription robot_;
   std::size_t progress_ = 0;
   std::int8_t avoid_turn_ = 0;  ///< the side avoid_front turned to last cycle (ARIA keeps it)
 };

@@ -35,13 +35,13 @@ namespace {
 
 constexpr std::int32_t kMaxSide = 1024;
 constexpr hal::Micros kPollWait = 250 * hal::kMicrosPerMilli;  // 2.5 SIP periods
-constexpr float kRobotRadius = 0.25F;
 constexpr float kRetraceToleranceM = 0.03F;  // a backup keeps this close to where the robot has been
 constexpr float kStartMoveM = 0.05F;         // until the robot has driven this far, it is starting
 constexpr float kMinBackupM = 0.1F;          // a shorter backup is not worth it
 constexpr std::size_t kMaxDoubtZones = 8;    // places a closer look forgets along the known way
 constexpr float kNoRange = 1e30F;            // in_doubt() for a place, not an echo
 constexpr float kRecoveryTurnRate = core::deg_to_rad(60.0F);
+constexpr hal::Micros kRearReadingAge = 1 * hal::kMicrosPerSecond;  // a rear reading older than this says nothing
 
 using Clock = std::chrono::steady_clock;
 double micros_since(Clock::time_point t0) {
@@ -84,6 +84,7 @@ class NavigatorImpl {
   std::unique_ptr<detail::Planners> planners_;
   core::Replanner* replanner_ = nullptr;
   NavigatorSetup setup_{};
+  core::RobotDescription robot_model_{};  ///< the robot's body, ring and limits, from the base
   std::unique_ptr<detail::Control> control_;
   NavReport report_{};
   core::CellXY goal_cell_{};
@@ -134,10 +135,14 @@ class NavigatorImpl {
   /// An echo at `point` from `range_m` away falls in a doubt zone and is too far to mark there.
   bool in_doubt(const core::Vec2& point, float range_m) const;
   void recover();
-  /// How far the robot may back up: along its heading's reverse while every point stays
-  /// within kRetraceToleranceM of its trajectory and off untraversable cells, at most the
-  /// profile's backup distance. O(samples x trajectory length).
+  /// How far the robot may back up: along its heading's reverse while every point stays off
+  /// untraversable cells and, with rear sonars, within what they hear free, without them
+  /// within kRetraceToleranceM of its trajectory; at most the profile's backup distance.
+  /// O(samples x trajectory length).
   float safe_backup_m() const;
+  /// How far the rear sonars' current readings leave the body free to back up (0 when none
+  /// has reported lately). O(ring).
+  float rear_free_m() const;
   struct Motion {
     float v_mps, w_radps;
   };
@@ -146,6 +151,7 @@ class NavigatorImpl {
   /// swings the present motion into one. O(arc samples x window cells).
   Motion monitored(float v, float w) const;
   void finish(NavState s, std::string reason);
+  core::CostmapParams costmap_params() const { return setup_.profile.costmap_for(robot_model_.body.radius_m); }
   bool path_blocked() const;
   bool changes_touch_path(const core::CellSpan& changes) const;
   std::uint64_t remaining_cost() const;
@@ -176,18 +182,24 @@ std::string NavigatorImpl::start(const NavigatorSetup& setup) {
     return "map of " + std::to_string(map.width) + " x " + std::to_string(map.height) + " cells is over the controller's " +
            std::to_string(kMaxSide) + " x " + std::to_string(kMaxSide);
   setup_ = setup;
+  robot_model_ = robot_.description();
+  if (!(robot_model_.body.radius_m > 0.0F) || !(robot_model_.body.wheel_track_m > 0.0F))
+    return "the robot's description has no body (radius and wheel track)";
+  const std::vector<std::string> clamped = clamp_to_robot(setup_.profile, robot_model_.limits);
   const core::CellXY s = setup.frame.cell_of(setup.start.position);
   goal_cell_ = setup.frame.cell_of(setup.goal);
   auto inside = [&](core::CellXY c) { return c.x >= 0 && c.y >= 0 && c.x < map.width && c.y < map.height; };
   if (!inside(s)) return "the start is outside the map";
   if (!inside(goal_cell_)) return "the goal is outside the map";
   maps_->occupancy.reset(map.width, map.height);
-  maps_->occupancy.set_model(setup.profile.sonar_model);
-  if (maps_->costmap.reset(map, setup.frame, setup.profile.costmap) != core::CostmapStatus::ok)
-    return "the costmap cannot take this map and profile";
-  replanner_ = setup.profile.incremental_planner ? planners_->incremental() : planners_->from_scratch();
-  control_ = std::make_unique<detail::Control>(setup.profile);
+  maps_->occupancy.set_model(setup_.profile.sonar_model);
+  if (maps_->costmap.reset(map, setup.frame, costmap_params()) != core::CostmapStatus::ok)
+    return "the costmap cannot take this map and profile (an inflation radius below the inscribed one?)";
+  replanner_ = setup_.profile.incremental_planner ? planners_->incremental() : planners_->from_scratch();
+  control_ = std::make_unique<detail::Control>(setup_.profile, robot_model_);
   report_ = NavReport{};
+  report_.profile_clamped = clamped;
+  for (const std::string& line : clamped) trace("profile clamped: %s", line.c_str());
   report_.state = NavState::plan;
   pending_ = maps_->pending.span();
   pending_.overflow = true;  // the first plan starts from scratch
@@ -232,18 +244,19 @@ void NavigatorImpl::sense() {
   core::SonarParams sonar;
   sonar.max_range_m = p.sonar_max_range_m;
   core::CellSpan occ = maps_->occupancy_changes.span();
-  const std::size_t n = std::min<std::size_t>(state_.sonar_count, core::kPioneer2dxFrontRing.size());
+  const core::SonarRing& ring = robot_model_.sonars;
+  const std::size_t n = std::min<std::size_t>(state_.sonar_count, ring.count);
   for (std::size_t i = 0; i < n; ++i) {
     const hal::SonarSample& sample = state_.sonars[i];
-    if (!sample.fresh) continue;
-    const core::Pose2 sensor = core::compose(pose_, core::kPioneer2dxFrontRing[i].pose());
+    if (!sample.fresh || !ring.present[i]) continue;
+    const core::Pose2 sensor = core::compose(pose_, ring.units[i].pose());
     core::SonarReading reading{sample.range_m, sample.range_m < p.sonar_max_range_m - 0.05F};
     core::SonarParams cone = sonar;
     if (reading.echo) {
       const core::Vec2 point = sensor.position + sample.range_m * core::direction(sensor.heading);
       // Beyond the decision distance an echo is not acted on: it only clears the way to it
       // (a no-echo reading whose range ends just before the echo).
-      if ((point - pose_.position).norm() > kRobotRadius + p.decision_distance_m || in_doubt(point, sample.range_m)) {
+      if ((point - pose_.position).norm() > robot_model_.body.radius_m + p.decision_distance_m || in_doubt(point, sample.range_m)) {
         reading.echo = false;
         cone.max_range_m = std::max(0.0F, sample.range_m - setup_.frame.resolution_m);
       }
@@ -267,7 +280,7 @@ void NavigatorImpl::mark_contact() {
   for (int k = -4; k <= 4; ++k) {
     const float a = pose_.heading + (front ? 0.0F : core::kPi) + core::deg_to_rad(15.0F * static_cast<float>(k));
     for (const float depth : {0.04F, 0.12F}) {
-      const core::Vec2 at = pose_.position + (kRobotRadius + depth) * core::direction(a);
+      const core::Vec2 at = pose_.position + (robot_model_.body.radius_m + depth) * core::direction(a);
       const core::CellXY c = setup_.frame.cell_of(at);
       maps_->occupancy.mark_occupied(c, occ);
       contacts_.push_back(c);
@@ -424,7 +437,7 @@ bool NavigatorImpl::look_closer(core::CellXY start) {
   if (look_closer_count_ >= setup_.profile.max_closer_looks) return false;
   if (!known_costmap_) {
     known_costmap_ = std::make_unique<core::Costmap<kMaxSide, kMaxSide>>();
-    if (known_costmap_->reset(*setup_.known_map, setup_.frame, setup_.profile.costmap) != core::CostmapStatus::ok) return false;
+    if (known_costmap_->reset(*setup_.known_map, setup_.frame, costmap_params()) != core::CostmapStatus::ok) return false;
   }
   core::PlanOptions options;
   options.unknown_as = core::cost::free_space;
@@ -467,10 +480,11 @@ void NavigatorImpl::start_recovery(RecoveryKind kind, const char* why) {
   trace("recover: %s (%d since progress)", why, recoveries_since_progress_);
   recovery_kind_ = kind;
   recovery_from_ = pose_;
-  // The rear has no sonars: back up only over ground the robot has just covered.
+  // Without rear sonars the robot backs up only over ground it has just covered.
   backup_m_ = kind == RecoveryKind::no_path ? 0.0F : safe_backup_m();
   if (backup_m_ >= kMinBackupM) {
-    trace("recover: back up %.2f m over covered ground", static_cast<double>(backup_m_));
+    trace("recover: back up %.2f m over %s", static_cast<double>(backup_m_),
+          robot_model_.sonars.has_rear() ? "ground the rear sonars see free" : "covered ground");
     recovery_step_ = RecoveryStep::backup;
   } else {
     recovery_step_ = kind == RecoveryKind::contact ? RecoveryStep::done : RecoveryStep::rotate;
@@ -487,14 +501,44 @@ void NavigatorImpl::start_recovery(RecoveryKind kind, const char* why) {
   report_.state = NavState::recover;
 }
 
+float NavigatorImpl::rear_free_m() const {
+  const core::SonarRing& ring = robot_model_.sonars;
+  const core::RobotBody& body = robot_model_.body;
+  const float half_width = 0.5F * body.width_m + setup_.profile.monitor_margin_m;
+  float free = setup_.profile.sonar_max_range_m;
+  bool heard = false;
+  for (std::size_t i = 0; i < ring.count && i < state_.sonar_count; ++i) {
+    const core::SonarMount& m = ring.units[i];
+    const hal::SonarSample& s = state_.sonars[i];
+    if (!ring.present[i] || std::fabs(m.heading_rad) <= core::deg_to_rad(91.0F)) continue;
+    if (s.stamp_us < 0 || now() - s.stamp_us > kRearReadingAge) continue;
+    heard = true;
+    if (!(s.range_m < setup_.profile.sonar_max_range_m - 0.05F)) continue;  // nothing heard
+    // An echo in the corridor the body sweeps backing up limits the way back.
+    const core::Vec2 p = core::apply(m.pose(), core::Vec2{s.range_m, 0.0F});
+    if (std::fabs(p.y()) <= half_width && p.x() < 0.0F)
+      free = std::min(free, -p.x() - body.length_rear_m - setup_.profile.monitor_margin_m);
+  }
+  return heard ? std::max(0.0F, free) : 0.0F;
+}
+
 float NavigatorImpl::safe_backup_m() const {
   const core::Vec2 back = -core::direction(pose_.heading);
   const core::GridView view = maps_->costmap.view();
   const float step = setup_.frame.resolution_m * 0.5F;
+  // With rear sonars, what they hear now bounds the way back (whatever the decision distance
+  // let into the map); without, only ground the robot has just covered is known to be free.
+  const bool rear_seen = robot_model_.sonars.has_rear();
+  const float rear_free = rear_seen ? rear_free_m() : 0.0F;
   float safe = 0.0F;
   for (float d = step; d <= setup_.profile.backup_distance_m + 1e-4F; d += step) {
     const core::Vec2 at = pose_.position + d * back;
     if (view.at(setup_.frame.cell_of(at)) >= core::cost::inscribed) break;
+    if (rear_seen) {
+      if (d > rear_free) break;
+      safe = d;
+      continue;
+    }
     bool travelled = false;
     for (std::size_t i = 1; i < report_.trajectory.size() && !travelled; ++i)
       travelled = (core::closest_on_segment(report_.trajectory[i - 1], report_.trajectory[i], at) - at).norm() <= kRetraceToleranceM;
@@ -508,7 +552,7 @@ NavigatorImpl::Motion NavigatorImpl::monitored(float v, float w) const {
   const Profile& p = setup_.profile;
   if (!p.collision_monitor) return {v, w};
   core::SweptDiscParams params;
-  params.robot_radius_m = kRobotRadius;
+  params.robot_radius_m = robot_model_.body.radius_m;
   params.margin_m = p.monitor_margin_m;
   params.decel_mps2 = p.accel_mps2;
   // The wheels still carry the speed they have: a new turn rate swings that motion, so the
@@ -523,7 +567,7 @@ NavigatorImpl::Motion NavigatorImpl::monitored(float v, float w) const {
   // the turn that leaves the most (straight on, or the present turn rate).
   const float braking = std::fabs(v_now) * params.latency_s + v_now * v_now / (2.0F * params.decel_mps2);
   if (free < braking + params.step_m) {
-    const float w_now = (state_.right_wheel_mps - state_.left_wheel_mps) / detail::kWheelTrackM;
+    const float w_now = state_.turn_rate_radps;
     for (const float turn : {w_now, 0.0F, 0.5F * w}) {
       const float f = free_with(turn);
       if (f > free) {

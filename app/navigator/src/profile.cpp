@@ -1,6 +1,8 @@
 #include "fastnav/navigator/profile.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <functional>
 
@@ -16,11 +18,26 @@ std::optional<double> number(const std::string& text) {
   return v;
 }
 
+std::string range_error(const std::string& text, double lo, double hi) {
+  return "'" + text + "' is not a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+}
+
 Setter real(float Profile::*field, double lo, double hi) {
   return [field, lo, hi](Profile& p, const std::string& text) -> std::string {
     const auto v = number(text);
-    if (!v || *v < lo || *v > hi) return "'" + text + "' is not a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+    if (!v || *v < lo || *v > hi) return range_error(text, lo, hi);
     p.*field = static_cast<float>(*v);
+    return {};
+  };
+}
+
+/// A field of one of the profile's parameter structs.
+template <class Part>
+Setter real(Part Profile::*part, float Part::*field, double lo, double hi) {
+  return [part, field, lo, hi](Profile& p, const std::string& text) -> std::string {
+    const auto v = number(text);
+    if (!v || *v < lo || *v > hi) return range_error(text, lo, hi);
+    (p.*part).*field = static_cast<float>(*v);
     return {};
   };
 }
@@ -47,18 +64,11 @@ const std::map<std::string, Setter>& setters() {
   static const std::map<std::string, Setter> table = {
       {"decision_distance_m", real(&Profile::decision_distance_m, 0.0, 10.0)},
       {"sonar_max_range_m", real(&Profile::sonar_max_range_m, 0.2, 10.0)},
-      {"inflation_radius_m", [](Profile& p, const std::string& t) -> std::string {
-         const auto v = number(t);
-         if (!v || *v < static_cast<double>(p.costmap.inscribed_radius_m) || *v > 3.0) return "'" + t + "' is not an inflation radius (inscribed radius .. 3 m)";
-         p.costmap.inflation_radius_m = static_cast<float>(*v);
-         return {};
-       }},
-      {"inscribed_radius_m", [](Profile& p, const std::string& t) -> std::string {
-         const auto v = number(t);
-         if (!v || *v < 0.05 || *v > static_cast<double>(p.costmap.inflation_radius_m)) return "'" + t + "' is not an inscribed radius (0.05 m .. the inflation radius)";
-         p.costmap.inscribed_radius_m = static_cast<float>(*v);
-         return {};
-       }},
+      // Radii set outright; the navigator refuses a pair whose inflation is below the inscribed.
+      {"inflation_radius_m", real(&Profile::costmap, &core::CostmapParams::inflation_radius_m, 0.05, 3.0)},
+      {"inscribed_radius_m", real(&Profile::costmap, &core::CostmapParams::inscribed_radius_m, 0.05, 3.0)},
+      {"inscribed_margin_m", real(&Profile::inscribed_margin_m, 0.0, 1.0)},
+      {"inflation_margin_m", real(&Profile::inflation_margin_m, 0.0, 3.0)},
       {"sonar_hit_fraction", [](Profile& p, const std::string& t) -> std::string {
          const auto v = number(t);
          if (!v || *v < 0.0 || *v > 1.0) return "'" + t + "' is not a fraction in [0, 1]";
@@ -104,6 +114,27 @@ const std::map<std::string, Setter>& setters() {
 }
 
 }  // namespace
+
+std::vector<std::string> clamp_to_robot(Profile& profile, const core::MotionLimits& limits) {
+  std::vector<std::string> lowered;
+  const auto clamp = [&](float& value, float bound, const char* key, const char* what) {
+    if (!(bound > 0.0F) || value <= bound) return;
+    char line[160];
+    std::snprintf(line, sizeof line, "%s %.3g -> %.3g (the robot's %s)", key, static_cast<double>(value),
+                  static_cast<double>(bound), what);
+    lowered.emplace_back(line);
+    value = bound;
+  };
+  clamp(profile.max_speed_mps, limits.max_speed_mps, "max_speed_mps", "maximum speed");
+  clamp(profile.max_turn_rate_deg_s, limits.max_turn_rate_deg_s, "max_turn_rate_deg_s", "maximum turn rate");
+  const float decel = limits.trans_decel_mps2 > 0.0F ? limits.trans_decel_mps2 : limits.trans_accel_mps2;
+  clamp(profile.accel_mps2, std::min(limits.trans_accel_mps2 > 0.0F ? limits.trans_accel_mps2 : decel, decel),
+        "accel_mps2", "acceleration");
+  const float rot_decel = limits.rot_decel_deg_s2 > 0.0F ? limits.rot_decel_deg_s2 : limits.rot_accel_deg_s2;
+  clamp(profile.rot_accel_deg_s2, std::min(limits.rot_accel_deg_s2 > 0.0F ? limits.rot_accel_deg_s2 : rot_decel, rot_decel),
+        "rot_accel_deg_s2", "rotational acceleration");
+  return lowered;
+}
 
 std::optional<Profile> named_profile(const std::string& name) {
   Profile p;

@@ -8,6 +8,7 @@
 #include "fastnav/host_sim/simulated_base.hpp"
 #include "fastnav/host_sim/world.hpp"
 #include "fastnav/navigator/navigator.hpp"
+#include "fastnav/pioneer/robot_table.hpp"
 
 namespace {
 
@@ -27,7 +28,9 @@ struct Run {
       : known(host_sim::World::room(w, h)), world(host_sim::World::room(w, h)), profile(*nav::named_profile(profile_name)) {}
 
   NavState go(core::Pose2 start, core::Vec2 goal) {
-    base = std::make_unique<host_sim::SimulatedBase>(world, start);
+    host_sim::SimulatedBaseOptions options;
+    options.robot = robot;
+    base = std::make_unique<host_sim::SimulatedBase>(world, start, options);
     REQUIRE(base->connect(0) == hal::BaseStatus::ok);
     navigator = std::make_unique<nav::Navigator>(*base);
     nav::NavigatorSetup setup;
@@ -45,6 +48,7 @@ struct Run {
 
   host_sim::World known, world;
   nav::Profile profile;
+  pioneer::RobotParams robot = pioneer::pioneer_2dx();  ///< the model driven (p2dx.p: front and rear rings)
   std::unique_ptr<host_sim::SimulatedBase> base;
   std::unique_ptr<nav::Navigator> navigator;
   std::string log;  ///< the navigator's trace, shown when a check fails
@@ -108,6 +112,7 @@ TEST_CASE("navigator: M1 sees late, touches, recovers and still arrives") {
 
 TEST_CASE("navigator: after a contact it backs up only over ground it has covered (the rear has no sonars)") {
   Run r("m1");  // no limiters and no monitor: M1 drives into the box in front
+  r.robot.robot.sonars.count = 8;  // a 2DX with its front ring only
   box(r.world, 1.40F, 2.6F, 1.80F, 3.4F);    // 0.15 m in front of the robot's front edge
   box(r.world, 0.30F, 2.85F, 0.68F, 3.15F);  // 0.07 m behind its back edge, unseen
   (void)r.go({{1.0F, 3.0F}, 0.0F}, {4.0F, 3.0F});
@@ -121,6 +126,30 @@ TEST_CASE("navigator: after a contact it backs up only over ground it has covere
   for (std::size_t i = 0; i < 35; ++i) min_x = std::min(min_x, t[i].x());
   CHECK(min_x > 0.68F + 0.25F);
   CHECK(min_x >= 1.0F - 0.03F);
+}
+
+TEST_CASE("navigator: with rear sonars a backup goes as far as they hear free, and stops short of what they hear") {
+  for (const bool box_behind : {false, true}) {
+    Run r("m1");  // the paper's M1 marks only echoes within 50 mm: the rear readings must do it
+    box(r.world, 1.40F, 2.6F, 1.80F, 3.4F);  // 0.15 m in front of the robot's front edge
+    // After the contact at x = 1.15 its back edge is at 0.85: this box is 0.25 m behind it.
+    if (box_behind) box(r.world, 0.30F, 2.85F, 0.60F, 3.15F);
+    (void)r.go({{1.0F, 3.0F}, 0.0F}, {4.0F, 3.0F});
+    INFO(r.log);
+    INFO("box behind: " << box_behind);
+    REQUIRE(r.log.find("recover: stalled against an obstacle") != std::string::npos);
+    const std::vector<core::Vec2>& t = r.navigator->report().trajectory;
+    REQUIRE(t.size() > 45);
+    float min_x = 1e9F;
+    for (std::size_t i = 0; i < 45; ++i) min_x = std::min(min_x, t[i].x());  // the backup ends by 4.5 s
+    const float back_edge = min_x - r.robot.robot.body.length_rear_m;
+    if (box_behind) {
+      CHECK(back_edge > 0.60F);  // stopped short of it (the cone's echo is placed on its axis: conservative)
+      CHECK(r.log.find("rear sonars") != std::string::npos);
+    } else {
+      CHECK(min_x < 1.0F - 0.1F);  // beyond the ground it had covered: the rear ring saw it free
+    }
+  }
 }
 
 TEST_CASE("navigator: at the start it turns on the spot to face its path before it drives") {
@@ -172,6 +201,7 @@ class FailingBase final : public hal::RobotBase {
     return hal::BaseStatus::ok;
   }
   hal::RobotIdentity identity() const override { return {}; }
+  core::RobotDescription description() const override { return pioneer::pioneer_2dx().robot; }
   void disconnect() override {}
   int polls = 0, stops = 0;
 };

@@ -138,8 +138,17 @@ void SipWatcher::feed(std::span<const std::uint8_t> bytes, hal::Micros now_us) n
       const pioneer::ReadEvent e = reader_.next();
       if (e == pioneer::ReadEvent::none) break;
       if (e != pioneer::ReadEvent::packet) continue;
+      pioneer::Identity id;
+      if (!fixed_ && pioneer::decode_sync2_reply(reader_.packet(), id)) {
+        // The robot names itself: its own factors from now on (none for a robot the table lacks).
+        const pioneer::RobotParams* p = pioneer::find_robot(id.robot_class, id.subclass);
+        known_ = p != nullptr;
+        if (known_) interpreter_.set_params(*p);
+        interpreter_.reset();
+        continue;
+      }
       pioneer::Sip sip;
-      if (pioneer::decode_sip(reader_.packet(), sip) != pioneer::SipError::ok) continue;
+      if (!known_ || pioneer::decode_sip(reader_.packet(), sip) != pioneer::SipError::ok) continue;
       interpreter_.apply(sip, now_us, state_);
       ++sips_;
     }
@@ -153,9 +162,7 @@ Telemetry telemetry_from_state(const hal::RobotState& s, hal::Micros now_us) noe
   t.y_m = s.odometry.position.y();
   t.heading_rad = s.odometry.heading;
   t.v_mps = 0.5F * (s.left_wheel_mps + s.right_wheel_mps);
-  // The wheel base is the robot's; the SIP's RotVel tail field is not always there. A
-  // Pioneer 2DX's axle is about 0.33 m.
-  t.w_radps = (s.right_wheel_mps - s.left_wheel_mps) / 0.33F;
+  t.w_radps = s.turn_rate_radps;  // from the wheels with the robot's own DiffConvFactor
   t.flags = static_cast<std::uint8_t>((s.motors_enabled ? kMotorsEnabled : 0) | (s.emergency_stopped ? kEmergencyStopped : 0) |
                                       (s.left_stall ? kLeftStall : 0) | (s.right_stall ? kRightStall : 0) |
                                       (s.moving ? kMoving : 0) |

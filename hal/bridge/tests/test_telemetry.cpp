@@ -131,6 +131,9 @@ TEST_CASE("telemetry: the SIP watcher finds the pose in relayed bytes, cut anywh
   const pioneer::Frame pulse = pioneer::encode_command(pioneer::Command::pulse);
   std::vector<std::uint8_t> bytes(pulse.view().begin(), pulse.view().end());
   bytes.insert(bytes.end(), f.view().begin(), f.view().end());
+  // The robot's SYNC2 reply first: the watcher takes the p2dx's factors from it.
+  const pioneer::Frame hello = pioneer::encode_sync2_reply({"robot", "Pioneer", "p2dx"});
+  bytes.insert(bytes.begin(), hello.view().begin(), hello.view().end());
   bridge::SipWatcher w;
   for (std::size_t i = 0; i < bytes.size(); i += 5) {
     w.feed(std::span<const std::uint8_t>(bytes.data() + i, std::min<std::size_t>(5, bytes.size() - i)), 1000);
@@ -154,6 +157,8 @@ TEST_CASE("telemetry: the publisher sends a record about every period, with the 
   bridge::TelemetryPublisher pub(std::move(out), kClock, 50 * hal::kMicrosPerMilli);
   pioneer::Sip sip;
   sip.xpos = 2000;
+  const pioneer::Frame hello = pioneer::encode_sync2_reply({"robot", "Pioneer", "p2dx"});
+  pub.feed(hello.view(), false);
   const pioneer::Frame f = pioneer::encode_sip(sip);
   pub.feed(f.view(), false);
   pub.set_navigator(bridge::NavigatorState::replan, true, 3.0F, 4.0F);

@@ -12,6 +12,7 @@ set(_pn_fuzz_mode none)
 if(FASTNAV_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   add_executable(fuzz_pioneer_packet ${_pn_fuzz_harness} ${FASTNAV_PIONEER_PROTOCOL_SOURCES})
   target_include_directories(fuzz_pioneer_packet PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(fuzz_pioneer_packet PRIVATE fastnav::core fastnav::hal)
   target_compile_options(fuzz_pioneer_packet PRIVATE ${_pn_fuzz_flags})
   target_link_options(fuzz_pioneer_packet PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_libraries(fuzz_pioneer_packet PRIVATE fastnav_warnings)
@@ -35,13 +36,15 @@ elseif(FASTNAV_BUILD_TESTS)
   endif()
 
   if(FASTNAV_CLANGXX AND FASTNAV_CLANGXX_LIBFUZZER)
+    get_target_property(_pn_eigen_include Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
     set(_out ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/fuzz_pioneer_packet)
     file(GLOB _pn_headers CONFIGURE_DEPENDS
       ${CMAKE_CURRENT_SOURCE_DIR}/include/fastnav/pioneer/*.hpp ${CMAKE_CURRENT_SOURCE_DIR}/src/*.hpp)
     add_custom_command(OUTPUT ${_out}
       COMMAND ${FASTNAV_CLANGXX} -std=c++20 -O1 ${_pn_fuzz_flags}
               "$<TARGET_PROPERTY:fastnav_warnings,INTERFACE_COMPILE_OPTIONS>"
-              -I${CMAKE_CURRENT_SOURCE_DIR}/include
+              -I${CMAKE_CURRENT_SOURCE_DIR}/include -I${PROJECT_SOURCE_DIR}/core/include -I${PROJECT_SOURCE_DIR}/hal/include
+              -isystem ${_pn_eigen_include}
               ${_pn_fuzz_harness} ${FASTNAV_PIONEER_PROTOCOL_SOURCES} -o ${_out}
       DEPENDS ${_pn_fuzz_harness} ${FASTNAV_PIONEER_PROTOCOL_SOURCES} ${_pn_headers}
       COMMAND_EXPAND_LISTS VERBATIM

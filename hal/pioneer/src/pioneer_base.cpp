@@ -11,7 +11,10 @@ constexpr auto kServicePeriod = std::chrono::milliseconds(5);
 }  // namespace
 
 PioneerBase::PioneerBase(LinkOpener opener, const hal::Clock& clock, BaseConfig config)
-    : opener_(std::move(opener)), clock_(clock), config_(std::move(config)) {}
+    : opener_(std::move(opener)), clock_(clock), config_(std::move(config)) {
+  config_.session.params = config_.model ? &*config_.model : nullptr;
+  config_.session.params_file = config_.params_file_text;
+}
 
 PioneerBase::~PioneerBase() { disconnect(); }
 
@@ -26,7 +29,8 @@ hal::BaseStatus PioneerBase::connect(hal::Micros timeout_us) {
   auto session = std::make_unique<PioneerSession>(*opened.stream, clock_, config_.session);
   const hal::BaseStatus s = session->open(timeout_us);
   if (s != hal::BaseStatus::ok) {
-    health_.last_error = std::string("handshake: ") + hal::to_string(s);
+    health_.last_error = s == hal::BaseStatus::refused ? std::string(session->fault_reason())
+                                                       : std::string("handshake: ") + hal::to_string(s);
     return s;
   }
   link_ = std::move(opened.stream);
@@ -157,6 +161,25 @@ hal::BaseStatus PioneerBase::poll(hal::RobotState& state, hal::Micros wait_us) {
 hal::RobotIdentity PioneerBase::identity() const {
   std::lock_guard lock(mutex_);
   return identity_;
+}
+
+core::RobotDescription PioneerBase::description() const {
+  std::lock_guard lock(mutex_);
+  if (session_) return session_->description();
+  return config_.session.params != nullptr ? config_.session.params->robot : core::RobotDescription{};
+}
+
+RobotParams PioneerBase::params() const {
+  std::lock_guard lock(mutex_);
+  if (session_) return session_->params();
+  return config_.session.params != nullptr ? *config_.session.params : RobotParams{};
+}
+
+std::vector<std::uint8_t> PioneerBase::config_packet() const {
+  std::lock_guard lock(mutex_);
+  if (!session_) return {};
+  const auto p = session_->config_packet();
+  return {p.begin(), p.end()};
 }
 
 BaseHealth PioneerBase::health() const {

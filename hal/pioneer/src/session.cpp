@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
 #include "fastnav/pioneer/commands.hpp"
+#include "fastnav/pioneer/param_file.hpp"
+#include "fastnav/pioneer/robot_table.hpp"
 #include "fastnav/pioneer/sip.hpp"
 
 namespace fastnav::pioneer {
@@ -23,7 +26,62 @@ std::int32_t clamp_round(double value, double limit) noexcept {
 }  // namespace
 
 PioneerSession::PioneerSession(hal::ByteStream& link, const hal::Clock& clock, const SessionConfig& config) noexcept
-    : link_(link), clock_(clock), config_(config), interpreter_(config.params) {}
+    : link_(link), clock_(clock), config_(config) {
+  if (config_.params != nullptr) params_ = *config_.params;
+  interpreter_.set_params(params_);
+  update_description();
+}
+
+bool PioneerSession::choose_params() noexcept {
+  const std::string_view file = config_.params_file;
+  const RobotParams* base = config_.params;
+  if (base == nullptr && !file.empty()) base = find_model(param_file_subclass(file).view());
+  if (base == nullptr) base = find_robot(identity_.robot_class.data(), identity_.subclass.data());
+  if (base == nullptr && file.empty()) {
+    std::snprintf(refusal_.data(), refusal_.size(),
+                  "the robot says class '%s', subclass '%s': no built-in parameters for it", identity_.robot_class.data(),
+                  identity_.subclass.data());
+    fault_reason_ = refusal_.data();
+    return false;
+  }
+  RobotParams chosen = base != nullptr ? *base : RobotParams{};
+  if (!file.empty()) {
+    const ParamFileResult r = apply_param_file(file, chosen);
+    if (r.status != ParamFileStatus::ok) {
+      std::snprintf(refusal_.data(), refusal_.size(), "the parameter file: line %u, %s: %s", static_cast<unsigned>(r.line),
+                    r.key.view().data(), to_string(r.status));
+      fault_reason_ = refusal_.data();
+      return false;
+    }
+  }
+  params_ = chosen;
+  interpreter_.set_params(params_);
+  update_description();
+  return true;
+}
+
+bool PioneerSession::config(ConfigReply& out) const noexcept {
+  if (config_size_ == 0) return false;
+  return decode_config_reply({config_payload_.data(), config_size_}, out) == ConfigError::ok;
+}
+
+void PioneerSession::update_description() noexcept {
+  core::RobotDescription& d = description_;
+  d = params_.robot;
+  ConfigReply c;
+  if (!config(c)) return;
+  core::MotionLimits& l = d.limits;
+  // The robot's own settings bound the model's ceilings; 0 means the robot did not say.
+  const auto bound = [](float& limit, float robot) {
+    if (robot > 0.0F && (limit <= 0.0F || robot < limit)) limit = robot;
+  };
+  bound(l.max_speed_mps, static_cast<float>(c.trans_vel_max) / 1000.0F);
+  bound(l.max_turn_rate_deg_s, static_cast<float>(c.rot_vel_max));
+  if (c.trans_accel > 0) l.trans_accel_mps2 = static_cast<float>(c.trans_accel) / 1000.0F;
+  if (c.trans_decel > 0) l.trans_decel_mps2 = static_cast<float>(c.trans_decel) / 1000.0F;
+  if (c.rot_accel > 0) l.rot_accel_deg_s2 = static_cast<float>(c.rot_accel);
+  if (c.rot_decel > 0) l.rot_decel_deg_s2 = static_cast<float>(c.rot_decel);
+}
 
 hal::BaseStatus PioneerSession::send(const Frame& frame) noexcept {
   const hal::IoResult r = link_.write(frame.view(), config_.write_timeout_us);
@@ -140,27 +198,35 @@ hal::BaseStatus PioneerSession::open(hal::Micros timeout_us) noexcept {
   if (!continue_odometry_) interpreter_.reset();
   const hal::BaseStatus hs = handshake(deadline);
   if (hs != hal::BaseStatus::ok) return hs;
-  // As ARIA: OPEN with argument 1 (the manuals list none; robots accept both), then sonar.
-  for (const Frame& f : {encode_command(Command::open, 1), encode_command(Command::sonar, config_.sonar_on ? 1 : 0)}) {
+  if (!choose_params()) return hal::BaseStatus::refused;
+  config_size_ = 0;
+  update_description();
+  // As ARIA: OPEN with argument 1 (the manuals list none; robots accept both), sonar, and a
+  // CONFIG request: the reply carries the robot's own speed and acceleration settings.
+  for (const Frame& f : {encode_command(Command::open, 1), encode_command(Command::sonar, config_.sonar_on ? 1 : 0),
+                         encode_command(Command::config)}) {
     const hal::BaseStatus s = send(f);
     if (s != hal::BaseStatus::ok) return s == hal::BaseStatus::timeout ? hal::BaseStatus::io_error : s;
   }
   open_ = true;  // so that handle_packet takes SIPs
   motion_commanded_ = false;
   last_command_us_ = clock_.now_us();
-  while (state_.sequence == 0) {
+  hal::Micros config_until = -1;  // set at the first SIP
+  while (state_.sequence == 0 || (config_size_ == 0 && clock_.now_us() < config_until)) {
+    if (state_.sequence != 0 && config_until < 0) config_until = std::min(deadline, clock_.now_us() + config_.config_timeout_us);
     const hal::Micros now = clock_.now_us();
-    if (now >= deadline) {
+    if (state_.sequence == 0 && now >= deadline) {
       open_ = false;
       return hal::BaseStatus::timeout;
     }
-    const Reply r = pump(deadline - now);
+    const Reply r = pump((state_.sequence == 0 ? deadline : config_until) - now);
     if (r == Reply::io_error) {
       open_ = false;
       return hal::BaseStatus::io_error;
     }
     for (ReadEvent e = reader_.next(); e != ReadEvent::none; e = reader_.next())
       if (e == ReadEvent::packet) handle_packet(reader_.packet());
+    if (state_.sequence != 0 && config_until < 0) config_until = std::min(deadline, clock_.now_us() + config_.config_timeout_us);
   }
   last_sip_us_ = clock_.now_us();
   return hal::BaseStatus::ok;
@@ -168,6 +234,18 @@ hal::BaseStatus PioneerSession::open(hal::Micros timeout_us) noexcept {
 
 void PioneerSession::handle_packet(std::span<const std::uint8_t> payload) noexcept {
   if (!open_ || payload.empty()) return;
+  if (payload[0] == kConfigReply) {
+    ConfigReply c;
+    if (decode_config_reply(payload, c) == ConfigError::ok && payload.size() <= config_payload_.size()) {
+      std::copy(payload.begin(), payload.end(), config_payload_.begin());
+      config_size_ = payload.size();
+      ++stats_.configs;
+      update_description();
+    } else {
+      ++stats_.bad_configs;
+    }
+    return;
+  }
   if (!is_standard_sip(payload[0])) {
     ++stats_.other_packets;
     return;
@@ -235,13 +313,18 @@ hal::BaseStatus PioneerSession::enable_motors(bool on) noexcept {
 hal::BaseStatus PioneerSession::set_velocity(float v_mps, float w_radps) noexcept {
   if (!open_) return hal::BaseStatus::not_connected;
   if (!std::isfinite(v_mps) || !std::isfinite(w_radps)) return stop();
-  const std::int32_t v_mm = clamp_round(static_cast<double>(v_mps) * 1000.0, config_.params.max_speed_m_s * 1000.0);
-  const std::int32_t w_deg = clamp_round(static_cast<double>(w_radps) * 180.0 / 3.14159265358979323846, config_.params.max_turn_rate_deg_s);
-  hal::BaseStatus s = send(encode_command(Command::vel, v_mm));
+  // Clamped to the robot's limits (its model's, bounded by CONFIG); VEL goes in the robot's
+  // velocity unit (VelConvFactor mm/s), RVEL in deg/s, as ARIA sends them.
+  const core::MotionLimits& limits = description_.limits;
+  const double v_max_mm_s = static_cast<double>(limits.max_speed_mps) * 1000.0;
+  const double v_mm_s = std::clamp(static_cast<double>(v_mps) * 1000.0, -v_max_mm_s, v_max_mm_s);
+  const std::int32_t v_units = mm_s_to_vel(v_mm_s, params_);
+  const std::int32_t w_deg = clamp_round(static_cast<double>(w_radps) * 180.0 / 3.14159265358979323846, static_cast<double>(limits.max_turn_rate_deg_s));
+  hal::BaseStatus s = send(encode_command(Command::vel, v_units));
   if (s == hal::BaseStatus::ok) s = send(encode_command(Command::rvel, w_deg));
   if (s != hal::BaseStatus::ok) return s;
   last_command_us_ = clock_.now_us();
-  motion_commanded_ = v_mm != 0 || w_deg != 0;
+  motion_commanded_ = v_units != 0 || w_deg != 0;
   return s;
 }
 

@@ -3,7 +3,9 @@
 # into its tests: the same scenario with the core's original FastAStar and Costmap and with
 # the compact ones the image uses, both against the expected figures the image checks.
 add_library(fastnav_cortex_m_scenario INTERFACE)
-target_include_directories(fastnav_cortex_m_scenario INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+# The robot's sonar ring comes from the Pioneer robot table (static data, no heap).
+target_sources(fastnav_cortex_m_scenario INTERFACE ${PROJECT_SOURCE_DIR}/hal/pioneer/src/robot_table.cpp)
+target_include_directories(fastnav_cortex_m_scenario INTERFACE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/hal/pioneer/include)
 target_link_libraries(fastnav_cortex_m_scenario INTERFACE fastnav::core)
 target_compile_definitions(fastnav_cortex_m_scenario INTERFACE EIGEN_NO_MALLOC)
 

@@ -18,6 +18,7 @@
 #include "fastnav/core/planner.hpp"
 #include "fastnav/core/random.hpp"
 #include "fastnav/core/sonar.hpp"
+#include "fastnav/pioneer/robot_table.hpp"
 #include "paper_room.hpp"
 
 namespace fastnav::cortex_m {
@@ -25,6 +26,7 @@ namespace fastnav::cortex_m {
 inline constexpr std::uint64_t kSonarSeed = 2024;    // the simulated sonars' noise
 inline constexpr std::uint32_t kMaxSweeps = 400;     // far more than the walk needs
 inline constexpr std::uint32_t kCellsPerSweep = 2;   // 0.2 m between sweeps
+inline constexpr std::size_t kFrontSonars = 8;       // the 2DX's front ring, numbers 0..7
 
 struct ScenarioReport {
   core::PlanResult first_plan;       ///< on the known map, before any sonar reading
@@ -99,7 +101,7 @@ ScenarioReport run_paper_room(Planner& planner, Costmap& costmap, core::Occupanc
     if (at + 1 < path.size) heading = detail::step_heading(here, path.data[at + 1]);
     const core::Pose2 robot{frame.center_of(here), heading};
     occupancy_changes.clear();
-    for (const core::SonarMount& mount : core::kPioneer2dxFrontRing) {
+    for (const core::SonarMount& mount : pioneer::pioneer_2dx().robot.sonars.mounts().first(kFrontSonars)) {
       const core::Pose2 sensor = core::compose(robot, mount.pose());
       occupancy.integrate(frame, sensor, core::simulate_sonar(truth, frame, sensor, sonar, rng), sonar, occupancy_changes);
     }

@@ -9,7 +9,7 @@
 namespace fastnav::test {
 
 EmulatorServer::EmulatorServer()
-    : world_(host_sim::World::room(8.0F, 6.0F)), model_(world_, core::Pose2{core::Vec2{2.0F, 3.0F}, 0.0F}) {}
+    : world_(host_sim::World::room(8.0F, 6.0F)), model_(world_, core::Pose2{core::Vec2{2.0F, 3.0F}, 0.0F}, host_sim::model_params_for(pioneer::pioneer_2dx().robot)) {}
 
 std::unique_ptr<EmulatorServer> EmulatorServer::tcp() {
   std::unique_ptr<EmulatorServer> s(new EmulatorServer());

@@ -1,7 +1,7 @@
 #pragma once
 // ARIA-style safety actions on the front sonar echoes (pioneer/PROTOCOL.md, "ARIA's safety
 // actions"), and the paper's sonar decision distance of its modes M1 and M2.
-//  - front_ring_echoes: the 8 front readings as echo points in the robot frame;
+//  - ring_echoes: a sonar ring's readings as echo points in the robot frame;
 //  - forward_speed_limit: ArActionLimiterForwards (stop / slow-down box in front);
 //  - avoid_front: ArActionAvoidFront (slow down and turn away from a near obstacle);
 //  - within_decision_distance: which echoes count for obstacle decisions.
@@ -13,6 +13,7 @@
 #include <span>
 
 #include "fastnav/core/geometry.hpp"
+#include "fastnav/core/robot.hpp"
 #include "fastnav/core/sonar.hpp"
 
 namespace fastnav::core {
@@ -39,20 +40,21 @@ struct LimiterParams {
   float avoid_half_angle_rad = deg_to_rad(70.0F);  ///< "in front": bearing within +-70 deg (ARIA)
 };
 
-/// Up to 8 echo points in the robot frame, and the sonar each came from.
+/// Up to kMaxSonars echo points in the robot frame, and the sonar each came from.
 struct EchoPoints {
-  static constexpr std::size_t kCapacity = kPioneer2dxFrontRing.size();
+  static constexpr std::size_t kCapacity = kMaxSonars;
   std::array<Vec2, kCapacity> points{};
-  std::array<std::uint8_t, kCapacity> sonar{};  ///< index into kPioneer2dxFrontRing
+  std::array<std::uint8_t, kCapacity> sonar{};  ///< the sonar's number in its ring
   std::size_t count = 0;
   std::span<const Vec2> span() const noexcept { return {points.data(), count}; }
 };
 
-/// The echo point of every front sonar that heard one: reading i is sonar i of
-/// kPioneer2dxFrontRing, its range applied along the mount's heading from the mount's pose.
-/// Non-echoes (max range: nothing heard) and ranges that are negative or not finite give no
-/// point. O(8); allocates nothing.
-EchoPoints front_ring_echoes(const std::array<SonarReading, 8>& readings) noexcept;
+/// The echo point of every sonar that heard one: reading i is mount i, its range applied along
+/// the mount's heading from the mount's pose (readings beyond the mounts, or beyond
+/// kMaxSonars, are ignored). Non-echoes (max range: nothing heard) and ranges that are
+/// negative or not finite give no point. The box and fan tests below keep only what lies in
+/// front, so a rear ring's echoes never limit forward motion. O(readings); allocates nothing.
+EchoPoints ring_echoes(std::span<const SonarMount> mounts, std::span<const SonarReading> readings) noexcept;
 
 /// ArActionLimiterForwards' distance: the nearest echo's x minus robot_front over the echoes
 /// in the box x in [0, robot_front + slow_distance], |y| <= robot_width / 2 + box_side_margin.

@@ -1,5 +1,5 @@
 #pragma once
-// Planar poses, the metric frame of a grid, and the Pioneer 2DX front sonar ring.
+// Planar poses, sonar mounts and the metric frame of a grid (a robot's own ring: robot.hpp).
 // Frame: x along the grid's columns, y along its rows, headings in radians from +x toward +y
 // (the robot frame: +x forward, +y left). Fixed-size Eigen types only; nothing allocates and
 // every call is O(1).
@@ -57,18 +57,6 @@ struct SonarMount {
   float heading_rad;
   Pose2 pose() const noexcept { return Pose2{Vec2{x_m, y_m}, heading_rad}; }
 };
-
-/// The Pioneer 2DX front ring, sonars 0..7 (left to right), from ARIA's p2dx.p.
-inline constexpr std::array<SonarMount, 8> kPioneer2dxFrontRing{{
-    {0.069F, 0.136F, deg_to_rad(90.0F)},
-    {0.114F, 0.119F, deg_to_rad(50.0F)},
-    {0.148F, 0.078F, deg_to_rad(30.0F)},
-    {0.166F, 0.027F, deg_to_rad(10.0F)},
-    {0.166F, -0.027F, deg_to_rad(-10.0F)},
-    {0.148F, -0.078F, deg_to_rad(-30.0F)},
-    {0.114F, -0.119F, deg_to_rad(-50.0F)},
-    {0.069F, -0.136F, deg_to_rad(-90.0F)},
-}};
 
 /// The metric frame of a grid: cell (x, y) covers [origin + res*(x, y), origin + res*(x+1, y+1)).
 struct GridFrame {

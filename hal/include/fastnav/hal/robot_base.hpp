@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "fastnav/core/geometry.hpp"
+#include "fastnav/core/robot.hpp"
 #include "fastnav/hal/time.hpp"
 
 namespace fastnav::hal {
@@ -40,7 +41,8 @@ struct RobotIdentity {
   std::array<char, 32> subclass{};
 };
 
-inline constexpr std::size_t kMaxSonars = 16;
+/// Every sonar a robot of the family can have (a PeopleBot's three rings).
+inline constexpr std::size_t kMaxSonars = core::kMaxSonars;
 
 struct SonarSample {
   float range_m = 0.0F;
@@ -56,8 +58,11 @@ struct RobotState {
   core::Pose2 odometry{};
   float left_wheel_mps = 0.0F;
   float right_wheel_mps = 0.0F;
+  /// Turn rate (rad/s, + counter-clockwise) from the wheel speeds with the robot's own
+  /// DiffConvFactor (its effective wheel track).
+  float turn_rate_radps = 0.0F;
   std::array<SonarSample, kMaxSonars> sonars{};
-  std::uint8_t sonar_count = 0;   ///< sonars the robot has (8 for a front ring)
+  std::uint8_t sonar_count = 0;   ///< sonar numbers the robot has (its ring's count)
   bool left_stall = false;
   bool right_stall = false;
   std::uint8_t front_bumpers = 0;  ///< one bit per bumper segment
@@ -90,6 +95,9 @@ class RobotBase {
   virtual BaseStatus poll(RobotState& state, Micros wait_us) = 0;
   /// What the robot said of itself; empty before connect().
   virtual RobotIdentity identity() const = 0;
+  /// The robot's body, sonar ring and motion limits (its model's, bounded by what the robot
+  /// reported of its own limits). Meaningful after connect().
+  virtual core::RobotDescription description() const = 0;
   /// Ends the session cleanly (stop, motors off, CLOSE) and closes the link.
   virtual void disconnect() = 0;
 };

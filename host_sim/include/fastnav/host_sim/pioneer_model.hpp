@@ -1,12 +1,14 @@
 #pragma once
-// A Pioneer 2DX as ARCOS drives it: differential drive with acceleration limits, the velocity,
-// wheel and heading commands of the protocol, odometry from the wheels, stall and bumpers on
-// contact with the world, and the front sonar ring. Pure and stepped: step(dt) advances it,
+// A Pioneer-family robot as ARCOS drives it: differential drive with acceleration limits, the
+// velocity, wheel and heading commands of the protocol, odometry from the wheels, stall and
+// bumpers on contact with the world, and the robot's sonar ring; body, ring and limits are the
+// model's own (core::RobotDescription). Pure and stepped: step(dt) advances it,
 // and the same seed and commands give the same run. SI units (m, s, rad) throughout; the
 // emulator converts protocol units. The per-step work allocates nothing.
 #include <cstdint>
 
 #include "fastnav/core/geometry.hpp"
+#include "fastnav/core/robot.hpp"
 #include "fastnav/core/sonar.hpp"
 #include "fastnav/hal/time.hpp"
 #include "fastnav/host_sim/sonar_ring.hpp"
@@ -16,24 +18,23 @@ namespace fastnav::host_sim {
 
 /// What the robot can do at most (the ceilings that SETV/SETRV/SETA/SETRA are clamped to).
 struct MotionLimits {
-  float max_speed_mps = 2.2F;                              ///< PROTOCOL.md: 2200 mm/s
-  float max_turn_rate_radps = core::deg_to_rad(500.0F);    ///< 500 deg/s
+  float max_speed_mps = 0.0F;                              ///< the model's MaxVelocity
+  float max_turn_rate_radps = 0.0F;                        ///< the model's MaxRVelocity
   float max_accel_mps2 = 2.0F;                             ///< TransAccelTop, 2000 mm/s^2
   float max_rot_accel_radps2 = core::deg_to_rad(500.0F);   ///< RotAccelTop, 500 deg/s^2
 };
 
 struct ModelParams {
+  /// Body (the footprint disc of its radius, the wheel track), sonar ring, speed ceilings.
+  core::RobotDescription robot{};
   MotionLimits limits{};
   // Settings a client may change (SETV, SETRV, SETA, SETRA), at their power-on values.
-  float max_speed_mps = 2.2F;
-  float max_turn_rate_radps = core::deg_to_rad(500.0F);
+  float max_speed_mps = 0.0F;
+  float max_turn_rate_radps = 0.0F;
   float trans_accel_mps2 = 0.3F;   ///< 300 mm/s^2 as ARIA's p2dx.p
   float trans_decel_mps2 = 0.3F;
   float rot_accel_radps2 = core::deg_to_rad(100.0F);  ///< 100 deg/s^2 as ARIA's p2dx.p
   float rot_decel_radps2 = core::deg_to_rad(100.0F);
-  /// Wheel track as the client computes rotation from the wheel speeds: 2 / DiffConvFactor mm.
-  float wheel_track_m = 2.0F / 5.6F;
-  float footprint_radius_m = 0.25F;  ///< DESIGN.md: the robot is a 250 mm disc
   /// Heading servo (HEAD/DHEAD): proportional gain near the goal, 1/s.
   float heading_gain_per_s = 5.0F;
   /// Odometry noise: each step's wheel travel is scaled by (1 + sigma N(0,1)); 0 = exact.
@@ -45,6 +46,10 @@ struct ModelParams {
   std::uint64_t seed = 1;
 };
 
+/// The parameters of a robot described by `robot`: its body, ring and speed ceilings (as
+/// power-on settings too), everything else at ModelParams' defaults. O(1).
+ModelParams model_params_for(const core::RobotDescription& robot) noexcept;
+
 /// BUMPSTALL argument: which bumpers stop the robot on contact.
 enum class BumpStall : std::uint8_t { none = 0, front = 1, rear = 2, both = 3 };
 
@@ -54,7 +59,7 @@ enum class RotationMode : std::uint8_t { velocity, heading };
 class PioneerModel {
  public:
   /// `world` must outlive the model; the robot starts at `start` (true pose), odometry 0.
-  PioneerModel(const World& world, const core::Pose2& start, const ModelParams& params = {}) noexcept;
+  PioneerModel(const World& world, const core::Pose2& start, const ModelParams& params) noexcept;
 
   // --- Commands (each O(1)); motion commands are ignored while the motors are disabled. ---
   /// VEL: translational velocity set point, clamped to +-max speed.
@@ -111,8 +116,8 @@ class PioneerModel {
   const core::Pose2& odometry_origin() const noexcept { return odometry_origin_; }
   float velocity_mps() const noexcept { return v_; }
   float rot_velocity_radps() const noexcept { return w_; }
-  float left_wheel_mps() const noexcept { return v_ - 0.5F * w_ * params_.wheel_track_m; }
-  float right_wheel_mps() const noexcept { return v_ + 0.5F * w_ * params_.wheel_track_m; }
+  float left_wheel_mps() const noexcept { return v_ - 0.5F * w_ * params_.robot.body.wheel_track_m; }
+  float right_wheel_mps() const noexcept { return v_ + 0.5F * w_ * params_.robot.body.wheel_track_m; }
   float velocity_setpoint_mps() const noexcept { return v_target_; }
   RotationMode rotation_mode() const noexcept { return rot_mode_; }
   float heading_setpoint_rad() const noexcept { return heading_target_; }

@@ -1,5 +1,5 @@
 #pragma once
-// The robot side of the Pioneer protocol (ARCOS as a Pioneer 2DX runs it) over any
+// The robot side of the Pioneer protocol (ARCOS as a robot of the family runs it) over any
 // hal::ByteStream, on a PioneerModel: the SYNC0/1/2 handshake, OPEN/CLOSE, the motion and
 // setting commands, CONFIG, a SIP every 100 ms while open, and the firmware watchdog (2 s
 // without a client packet: the robot stops, and moves again when packets return; the link
@@ -13,11 +13,15 @@
 #include "fastnav/hal/time.hpp"
 #include "fastnav/host_sim/pioneer_model.hpp"
 #include "fastnav/pioneer/packet.hpp"
+#include "fastnav/pioneer/robot_table.hpp"
 
 namespace fastnav::host_sim {
 
 struct EmulatorOptions {
-  std::string name = "fastnav-robot-sim";  ///< SYNC2 reply and CONFIG name (class Pioneer, p2dx)
+  std::string name = "fastnav-robot-sim";  ///< SYNC2 reply and CONFIG name
+  /// The model emulated: SYNC2's class and subclass, the units of every SIP and command, the
+  /// bumpers and sonar arrays CONFIG reports. The PioneerModel must be built for its body.
+  pioneer::RobotParams robot = pioneer::pioneer_2dx();
   hal::Micros sip_period_us = 100 * hal::kMicrosPerMilli;
   hal::Micros watchdog_us = 2000 * hal::kMicrosPerMilli;  ///< firmware watchdog
   hal::Micros write_timeout_us = 20 * hal::kMicrosPerMilli;  ///< per packet sent

@@ -1,9 +1,10 @@
 #pragma once
 // The in-process backend: a hal::RobotBase on the Pioneer model with a simulated clock, for
 // fast, deterministic runs (`fastnav sim`). poll() advances the simulation by one SIP period
-// and reports the state as a Pioneer client would build it from that SIP: odometry, wheel
-// speeds, sonar ranges and battery quantised to the protocol's units. Like a real backend it
-// stops the robot itself when its command stream goes stale.
+// and reports the state a Pioneer client builds from that SIP: the SIP is encoded in the
+// model's units and read back by the client's own SipInterpreter, so odometry, wheel speeds and
+// sonar ranges are quantised exactly as on a link. Like a real backend it stops the robot
+// itself when its command stream goes stale.
 #include <cstdint>
 #include <string>
 
@@ -11,16 +12,21 @@
 #include "fastnav/host_sim/pioneer_model.hpp"
 #include "fastnav/host_sim/sim_clock.hpp"
 #include "fastnav/host_sim/world.hpp"
+#include "fastnav/pioneer/odometry.hpp"
+#include "fastnav/pioneer/robot_table.hpp"
 
 namespace fastnav::host_sim {
 
 struct SimulatedBaseOptions {
-  ModelParams model{};
+  /// The robot's model: its factors, names, body, ring and limits (the 2DX by default).
+  pioneer::RobotParams robot = pioneer::pioneer_2dx();
+  /// The simulation's parameters; its body, ring and limits are `robot`'s (set by the base).
+  ModelParams model = model_params_for(pioneer::pioneer_2dx().robot);
   hal::Micros sip_period_us = 100 * hal::kMicrosPerMilli;  ///< one poll() = one SIP
   hal::Micros substep_us = 10 * hal::kMicrosPerMilli;      ///< fixed model step
   /// Without set_velocity()/stop() for this long the backend stops the robot.
   hal::Micros command_timeout_us = 500 * hal::kMicrosPerMilli;
-  std::string name = "fastnav-sim";  ///< reported as the robot's name (class Pioneer, p2dx)
+  std::string name = "fastnav-sim";  ///< reported as the robot's name (class and subclass: `robot`'s)
 };
 
 class SimulatedBase final : public hal::RobotBase {
@@ -43,6 +49,7 @@ class SimulatedBase final : public hal::RobotBase {
   /// not_connected. O(substeps x model step); allocates nothing.
   hal::BaseStatus poll(hal::RobotState& state, hal::Micros wait_us) override;
   hal::RobotIdentity identity() const override;
+  core::RobotDescription description() const override { return options_.model.robot; }
   /// Stops the robot, motors off; poll() then reports not_connected. O(1).
   void disconnect() override;
 
@@ -65,6 +72,7 @@ class SimulatedBase final : public hal::RobotBase {
   bool watchdog_tripped_ = false;
   std::uint32_t watchdog_trips_ = 0;
   hal::RobotState state_{};
+  pioneer::SipInterpreter interpreter_{};
 };
 
 }  // namespace fastnav::host_sim

@@ -4,10 +4,14 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "fastnav/core/geometry.hpp"
 #include "fastnav/core/grid.hpp"
+#include "fastnav/core/robot.hpp"
 #include "fastnav/hal/io_result.hpp"
 #include "fastnav/hal/robot_base.hpp"
 #include "fastnav/hal/telemetry_sink.hpp"
@@ -15,12 +19,37 @@
 
 namespace fastnav::cli {
 
+/// Which parameters a robot link decodes with: by default the robot table's entry for the
+/// class and subclass the robot reports (an unknown robot is refused); a named model of the
+/// table instead; or an ARIA parameter file over the entry it names (or over the model's).
+struct RobotChoice {
+  std::string model;        ///< "p2dx", ...; empty: what the robot reports
+  std::string params_file;  ///< an ARIA `.p` file; empty: none
+};
+
+/// What the link learned of the robot's model, for `fastnav probe` (all after connect()).
+struct RobotModelReport {
+  std::string model;          ///< the subclass whose parameters are in use
+  std::string params_source;  ///< "built-in" or the parameter file's path
+  double dist_conv = 0, angle_conv = 0, vel_conv = 0, range_conv = 0, diff_conv = 0;
+  int vel2_divisor = 0;
+  int sonar_count = 0;
+  bool has_config = false;
+  /// The robot's CONFIG reply, field by field in wire order (numbers and strings as text).
+  std::vector<std::pair<std::string, std::string>> config;
+  bool config_is_number(std::size_t i) const { return !config[i].second.empty() && config[i].second[0] != '"'; }
+};
+
 struct OpenedRobot {
   std::unique_ptr<hal::RobotBase> base;  ///< null on error
   std::string error;                     ///< why not, one line
-  bool bad_address = false;              ///< the address itself is malformed (a usage error)
+  bool bad_address = false;              ///< the address or the robot choice is malformed (a usage error)
   /// Link diagnostics for the probe (counters of the backend), or empty.
   std::function<std::string()> diagnostics;
+  /// The model in use and the robot's CONFIG, or empty.
+  std::function<RobotModelReport()> model_report;
+  /// The backend's newest error, one line (why a robot was refused, say), or empty.
+  std::function<std::string()> last_error;
 };
 
 /// A simulated robot: the robot base the controller drives, and the simulator's ground truth
@@ -111,8 +140,12 @@ struct OpenedTelemetrySink {
 
 struct Platform {
   const hal::Clock* clock = nullptr;
-  /// Opens `address` ("tcp:HOST:PORT", "serial:DEVICE[@BAUD]", ...); does not connect yet.
-  std::function<OpenedRobot(const std::string& address)> open_robot;
+  /// Opens `address` ("tcp:HOST:PORT", "serial:DEVICE[@BAUD]", ...) with the parameters
+  /// `choice` names; does not connect yet. A bad parameter file or an unknown model is an
+  /// error with bad_address set (exit 2), before the robot is touched.
+  std::function<OpenedRobot(const std::string& address, const RobotChoice& choice)> open_robot;
+  /// The body, sonar ring and limits of a model of the robot table ("p2dx", ...), or nothing.
+  std::function<std::optional<core::RobotDescription>(const std::string& model)> robot_model;
   /// Builds a simulated robot in `world` (lethal cells are obstacles) at `start`, its sonar
   /// noise drawn from `seed`; simulated time, as fast as the CPU allows. Null if unavailable.
   std::function<std::unique_ptr<SimulatedRobot>(const core::GridView& world, const core::GridFrame& frame,

@@ -5,10 +5,12 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "fastnav/core/costmap.hpp"
 #include "fastnav/core/geometry.hpp"
 #include "fastnav/core/occupancy.hpp"
+#include "fastnav/core/robot.hpp"
 
 namespace fastnav::nav {
 
@@ -26,15 +28,28 @@ struct Profile {
   float near_echo_m = 1.0F;              ///< echoes closer than this use near_hit_fraction
   float near_hit_fraction = 1.0F;
   // --- planning ---
-  /// Inscribed 0.30 m (the 0.25 m robot plus a margin for what a sonar cone cannot place
-  /// exactly) and a 0.60 m cost band: measured over random seeds 1-200, this cut contacts from
-  /// 17 to 1 against 0.25/0.45, at the price of a few narrow ways given up.
+  /// The costmap's radii follow the robot's own radius (its model's RobotRadius): inscribed =
+  /// radius + inscribed_margin_m, inflation = radius + inflation_margin_m. For the 2DX's
+  /// 0.25 m: 0.30 and 0.60 m; measured over random seeds 1-200 these cut contacts from 17 to 1
+  /// against 0.25/0.45 (the margin covers what a sonar cone cannot place exactly), at the price
+  /// of a few narrow ways given up.
+  float inscribed_margin_m = 0.05F;
+  float inflation_margin_m = 0.35F;
+  /// The cost band's level, and radii set outright (`inscribed_radius_m`, `inflation_radius_m`;
+  /// 0: follow the robot's radius and the margins above).
   core::CostmapParams costmap = [] {
     core::CostmapParams c;
-    c.inscribed_radius_m = 0.30F;
-    c.inflation_radius_m = 0.60F;
+    c.inscribed_radius_m = 0.0F;
+    c.inflation_radius_m = 0.0F;
     return c;
   }();
+  /// The costmap parameters for a robot of this radius. O(1).
+  core::CostmapParams costmap_for(float robot_radius_m) const {
+    core::CostmapParams c = costmap;
+    if (c.inscribed_radius_m <= 0.0F) c.inscribed_radius_m = robot_radius_m + inscribed_margin_m;
+    if (c.inflation_radius_m <= 0.0F) c.inflation_radius_m = robot_radius_m + inflation_margin_m;
+    return c;
+  }
   /// A cost change within this of the path ahead triggers a replan.
   float corridor_m = 0.35F;
   /// Replan this often anyway (seconds), keeping the new path only if it is clearly cheaper.
@@ -89,6 +104,10 @@ struct Profile {
   float max_time_s = 600.0F;  ///< a run that lasts longer ends as a fault ("time-out")
   float link_fault_timeout_s = 2.0F;
 };
+
+/// Lowers the profile's speeds, turn rate and accelerations to what the robot can do (a limit
+/// of 0 is unknown and bounds nothing); one line per value lowered, naming it and the bound.
+std::vector<std::string> clamp_to_robot(Profile& profile, const core::MotionLimits& limits);
 
 /// "fastnav", "m1" or "m2"; nothing for another name.
 std::optional<Profile> named_profile(const std::string& name);

@@ -23,6 +23,8 @@
 #include "fastnav/hal/time.hpp"
 #include "fastnav/pioneer/odometry.hpp"
 #include "fastnav/pioneer/packet.hpp"
+#include "fastnav/pioneer/robot_table.hpp"
+#include "fastnav/pioneer/sip.hpp"
 
 namespace fastnav::bridge {
 
@@ -83,10 +85,16 @@ class TelemetryDecoder {
 };
 
 /// Watches one direction of a tunnelled Pioneer link (the robot's side of it) and keeps the
-/// newest pose and state from the SIPs in it, as the client would (odometry unwrapped).
-/// It only reads: the relayed bytes are not changed. No heap.
+/// newest pose and state from the SIPs in it, as the client would (odometry unwrapped), in the
+/// robot's own units: those of a model given here, or of the robot table's entry for the
+/// class and subclass its SYNC2 reply names. Until it knows the robot it decodes no SIP (a
+/// pose in the wrong units is worse than none). It only reads the bytes. No heap.
 class SipWatcher {
  public:
+  SipWatcher() noexcept = default;
+  explicit SipWatcher(const pioneer::RobotParams& robot) noexcept : known_(true), fixed_(true) {
+    interpreter_.set_params(robot);
+  }
   /// Bytes that went through the relay at `now_us`. O(bytes).
   void feed(std::span<const std::uint8_t> bytes, hal::Micros now_us) noexcept;
   /// The newest state (stamp_us -1 before the first SIP).
@@ -96,6 +104,8 @@ class SipWatcher {
  private:
   pioneer::PacketReader reader_{};
   pioneer::SipInterpreter interpreter_{};
+  bool known_ = false;  ///< the robot's parameters are set
+  bool fixed_ = false;  ///< given at construction, not learnt from SYNC2
   hal::RobotState state_{};
   std::uint64_t sips_ = 0;
 };

@@ -4,7 +4,7 @@
 #include <cstdint>
 
 #include "fastnav/hal/robot_base.hpp"
-#include "fastnav/pioneer/p2dx.hpp"
+#include "fastnav/pioneer/robot_params.hpp"
 #include "fastnav/pioneer/sip.hpp"
 
 namespace fastnav::pioneer {
@@ -28,18 +28,21 @@ class OdometryUnwrapper {
 /// Holds what a client keeps between SIPs: unwrapped odometry and the last range of each sonar.
 class SipInterpreter {
  public:
-  explicit SipInterpreter(const RobotParams& params = kPioneer2dx) noexcept;
+  SipInterpreter() noexcept = default;
+  /// The factors and the sonar count every later SIP is read with. O(1).
+  void set_params(const RobotParams& params) noexcept { params_ = params; }
   /// Starts over (after a reconnect or SETO): odometry restarts from the next SIP's counters.
   void reset() noexcept;
   /// Applies one decoded SIP that arrived at `now_us` to `state`: pose, wheel speeds, flags,
   /// bumpers, battery, and the sonars it lists (marked fresh; the others keep their range and
-  /// lose their freshness). Sonar numbers beyond the robot's count are ignored and counted.
+  /// lose their freshness), every value in the robot's own units. Sonar numbers beyond the
+  /// robot's ring (or with no transducer) are ignored and counted.
   /// O(sip.sonar_count); allocates nothing.
   void apply(const Sip& sip, hal::Micros now_us, hal::RobotState& state) noexcept;
   std::uint32_t foreign_sonars() const noexcept { return foreign_sonars_; }
 
  private:
-  RobotParams params_;
+  RobotParams params_{};
   OdometryUnwrapper x_, y_;
   std::uint32_t foreign_sonars_ = 0;
 };

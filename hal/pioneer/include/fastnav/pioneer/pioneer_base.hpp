@@ -7,8 +7,10 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "fastnav/hal/byte_stream.hpp"
 #include "fastnav/hal/robot_base.hpp"
@@ -24,7 +26,10 @@ struct OpenedLink {
 using LinkOpener = std::function<OpenedLink()>;
 
 struct BaseConfig {
+  /// The session's settings; its params and params_file are set from the two below.
   SessionConfig session{};
+  std::optional<RobotParams> model;  ///< a named model instead of what the robot reports
+  std::string params_file_text;      ///< an ARIA parameter file's text, or empty
   hal::Micros reconnect_interval_us = 500 * hal::kMicrosPerMilli;
   hal::Micros reconnect_timeout_us = 5 * hal::kMicrosPerSecond;  ///< per reconnect attempt
 };
@@ -51,6 +56,11 @@ class PioneerBase final : public hal::RobotBase {
   hal::BaseStatus emergency_stop() override;
   hal::BaseStatus poll(hal::RobotState& state, hal::Micros wait_us) override;
   hal::RobotIdentity identity() const override;
+  core::RobotDescription description() const override;
+  /// The parameters the link is decoded with (the session's; the configured ones before it).
+  RobotParams params() const;
+  /// The robot's CONFIG reply payload, for decode_config_reply (empty if it sent none).
+  std::vector<std::uint8_t> config_packet() const;
   void disconnect() override;
 
   /// Counters and the newest error, for probes and logs.

@@ -11,12 +11,24 @@
 #include "fastnav/hal/time.hpp"
 #include "fastnav/pioneer/odometry.hpp"
 #include "fastnav/pioneer/packet.hpp"
-#include "fastnav/pioneer/p2dx.hpp"
+#include "fastnav/pioneer/robot_params.hpp"
+#include "fastnav/pioneer/sip.hpp"
 
 namespace fastnav::pioneer {
 
 struct SessionConfig {
-  RobotParams params = kPioneer2dx;
+  /// The robot's parameters as the user gives them (a named model or a parameter file);
+  /// null: chosen from the robot table by the SYNC2 reply's class and subclass, and a robot
+  /// the table does not know is refused rather than taken for another model.
+  const RobotParams* params = nullptr;
+  /// An ARIA parameter file's text (param_file.hpp), applied over the entry chosen: the
+  /// model above, else the table's entry of the Subclass the file names, else the robot's
+  /// own; a robot none of them knows starts from neutral values that the file must complete.
+  /// The text must outlive the session; empty: none.
+  std::string_view params_file{};
+  /// After OPEN the session asks for CONFIG and waits this long for the reply (robots with
+  /// older firmware send none: the model's limits then stand alone).
+  hal::Micros config_timeout_us = 1000 * hal::kMicrosPerMilli;
   hal::Micros sync_step_timeout_us = 1000 * hal::kMicrosPerMilli;  ///< ARIA: 1 s per step
   int handshake_attempts = 5;                                      ///< ARIA gives up after 5
   /// PULSE after this long without other traffic; well inside the robot's 2 s watchdog.
@@ -39,6 +51,8 @@ struct SessionStats {
   std::uint32_t pulses_sent = 0;
   std::uint32_t watchdog_stops = 0;  ///< stops the command watchdog sent
   std::uint32_t handshake_restarts = 0;
+  std::uint32_t configs = 0;         ///< CONFIG replies decoded
+  std::uint32_t bad_configs = 0;     ///< CONFIG replies that did not decode
 };
 
 /// What service() saw.
@@ -52,9 +66,11 @@ class PioneerSession {
  public:
   PioneerSession(hal::ByteStream& link, const hal::Clock& clock, const SessionConfig& config = {}) noexcept;
 
-  /// The handshake and OPEN, then waits for the first SIP: at most `timeout_us` in all (and
-  /// at most handshake_attempts × 3 sync steps). ok, timeout (silent robot), handshake_failed
-  /// (it answered wrongly every time), io_error (the transport failed).
+  /// The handshake, the robot's parameters (see SessionConfig::params), OPEN and CONFIG, then
+  /// waits for the first SIP and the CONFIG reply: at most `timeout_us` in all (and at most
+  /// handshake_attempts × 3 sync steps). ok, timeout (silent robot), handshake_failed (it
+  /// answered wrongly every time), refused (a robot the table does not know: fault_reason()
+  /// says which; nothing was sent after SYNC2), io_error (the transport failed).
   hal::BaseStatus open(hal::Micros timeout_us) noexcept;
   /// Carries the odometry of an earlier session with the same robot into this one (after a
   /// reconnect): the robot's counters went on while the link was down, so the pose stays
@@ -76,6 +92,16 @@ class PioneerSession {
   void close() noexcept;
 
   const hal::RobotState& state() const noexcept { return state_; }
+  /// The parameters every packet is decoded and encoded with (valid after the handshake).
+  const RobotParams& params() const noexcept { return params_; }
+  /// The robot's CONFIG reply, decoded; false if it sent none. The views point into the
+  /// session's own copy of the packet. O(packet); allocates nothing.
+  bool config(ConfigReply& out) const noexcept;
+  /// The CONFIG reply's payload as it arrived (empty if none). O(1).
+  std::span<const std::uint8_t> config_packet() const noexcept { return {config_payload_.data(), config_size_}; }
+  /// The model's body, ring and limits, its speeds bounded by CONFIG's TransVelMax and
+  /// RotVelMax and its accelerations taken from CONFIG when the robot sent them. O(1).
+  const core::RobotDescription& description() const noexcept { return description_; }
   const hal::RobotIdentity& identity() const noexcept { return identity_; }
   const SessionStats& stats() const noexcept { return stats_; }
   const ReaderStats& reader_stats() const noexcept { return reader_.stats(); }
@@ -89,13 +115,19 @@ class PioneerSession {
   Reply pump(hal::Micros wait_us) noexcept;
   hal::BaseStatus handshake(hal::Micros deadline_us) noexcept;
   void handle_packet(std::span<const std::uint8_t> payload) noexcept;
+  bool choose_params() noexcept;
+  void update_description() noexcept;
   void fault(const char* reason) noexcept;
 
   hal::ByteStream& link_;
   const hal::Clock& clock_;
   SessionConfig config_;
   PacketReader reader_;
+  RobotParams params_{};
   SipInterpreter interpreter_;
+  std::array<std::uint8_t, kMaxPayload> config_payload_{};
+  std::size_t config_size_ = 0;  ///< 0: no CONFIG reply yet
+  core::RobotDescription description_{};
   hal::RobotState state_{};
   hal::RobotIdentity identity_{};
   SessionStats stats_{};
@@ -107,6 +139,7 @@ class PioneerSession {
   hal::Micros last_command_us_ = 0;
   hal::Micros last_sip_us_ = 0;
   const char* fault_reason_ = "";
+  std::array<char, 160> refusal_{};  ///< why the robot was refused (names what it sent)
 };
 
 }  // namespace fastnav::pioneer

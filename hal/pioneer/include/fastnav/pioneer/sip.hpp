@@ -136,4 +136,10 @@ enum class ConfigError : std::uint8_t { ok, not_a_config, truncated };
 /// ignored. The views point into `payload`; `out` is written only on ok. O(n), no allocation.
 ConfigError decode_config_reply(std::span<const std::uint8_t> payload, ConfigReply& out) noexcept;
 
+/// Receives one CONFIG field: its name (the ConfigReply member's), and its number or, when
+/// `is_text`, its text.
+using ConfigFieldSink = void (*)(void* context, const char* name, std::int32_t number, std::string_view text, bool is_text);
+/// Hands every field of `config` to `sink`, in wire order. O(fields); allocates nothing.
+void visit_config_reply(const ConfigReply& config, ConfigFieldSink sink, void* context) noexcept;
+
 }  // namespace fastnav::pioneer

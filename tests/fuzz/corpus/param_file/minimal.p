@@ -1,0 +1,2 @@
+Subclass p3dx
+DistConvFactor 0.4912 ; recalibrated
