@@ -36,6 +36,7 @@ set(FASTNAV_MAPS_READER_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/ros_map.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/aria_map.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/map_frame.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/core_grid.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/load.cpp)
 
 add_library(fastnav_maps STATIC
@@ -59,7 +60,9 @@ if(FASTNAV_BUILD_TESTS)
     tests/test_supercover.cpp
     tests/test_load_map.cpp
     tests/test_map_writers.cpp
-    tests/test_round_trip.cpp)
+    tests/test_round_trip.cpp
+    tests/test_named_points.cpp
+    tests/test_core_grid.cpp)
   target_include_directories(maps_tests PRIVATE tests src)
   target_link_libraries(maps_tests PRIVATE fastnav_test_main fastnav::maps fastnav::core fastnav::png PNG::PNG fastnav_warnings)
   target_compile_definitions(maps_tests PRIVATE FASTNAV_SHARED_DIR="${FASTNAV_SHARED_DIR}")

@@ -4,9 +4,12 @@
 #include "fastnav/maps/aria_map.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <string>
+#include <system_error>
 #include <vector>
 
 #include "file_bytes.hpp"
@@ -53,6 +56,7 @@ struct Given {
 struct Header {
   Given<XY> min_pos, max_pos, line_min_pos, line_max_pos;
   Given<std::int64_t> num_points, num_lines;
+  std::vector<MapPoint> points;  // the Cairn goals, docks and homes, in file order
 };
 
 struct Parsed {
@@ -81,6 +85,77 @@ std::int64_t count(std::string_view s, std::size_t line, std::string_view keywor
   std::int64_t v = 0;
   if (!detail::parse_int(s, v) || v < 0) invalid(line, std::string{keyword} + " must be a count >= 0, got " + quote(s));
   return v;
+}
+
+// The fields of a Cairn line after "Cairn:": bare words, and quoted strings that may hold
+// blanks and the escapes \" and \\ (ARIA writes a name as one quoted argument).
+std::vector<std::string> cairn_fields(std::string_view s, std::size_t line) {
+  std::vector<std::string> out;
+  std::size_t i = 0;
+  for (;;) {
+    while (i < s.size() && detail::is_blank(s[i])) ++i;
+    if (i == s.size()) break;
+    std::string field;
+    if (s[i] == '"') {
+      ++i;
+      bool closed = false;
+      while (i < s.size()) {
+        const char c = s[i++];
+        if (c == '"') {
+          closed = true;
+          break;
+        }
+        if (c == '\\' && i < s.size() && (s[i] == '"' || s[i] == '\\')) {
+          field += s[i++];
+          continue;
+        }
+        field += c;
+      }
+      if (!closed) invalid(line, "Cairn: a quoted field has no closing quote");
+      if (i < s.size() && !detail::is_blank(s[i])) invalid(line, "Cairn: expected a blank after a closing quote");
+    } else {
+      while (i < s.size() && !detail::is_blank(s[i])) field += s[i++];
+    }
+    out.push_back(std::move(field));
+  }
+  return out;
+}
+
+double cairn_number(const std::string& s, std::size_t line, const std::string& what, double limit) {
+  double v = 0.0;
+  const char* end = s.data() + s.size();
+  const auto [p, ec] = std::from_chars(s.data(), end, v);
+  if (s.empty() || ec != std::errc{} || p != end || !std::isfinite(v)) invalid(line, what + " is not a number: " + quote(s));
+  if (std::fabs(v) > limit) invalid(line, what + " is out of range: " + quote(s));
+  return v;
+}
+
+// "Cairn: TYPE X Y TH "description" ICON "name" ...": goals, docks and homes are kept (X, Y in
+// millimetres, TH in degrees); every other type (ForbiddenLine, ...) is read past.
+void cairn_line(std::string_view rest, std::size_t line, std::vector<MapPoint>& points) {
+  while (!rest.empty() && detail::is_blank(rest.front())) rest.remove_prefix(1);
+  const std::string_view type = detail::split<1>(rest).f[0];
+  std::optional<PointKind> kind;
+  if (type == "Goal" || type == "GoalWithHeading") {
+    kind = PointKind::goal;
+  } else if (type.substr(0, 4) == "Dock") {
+    kind = PointKind::dock;
+  } else if (type == "RobotHome" || type == "Home") {
+    kind = PointKind::home;
+  }
+  if (!kind) return;
+  const std::vector<std::string> f = cairn_fields(rest, line);
+  const std::string what = "Cairn: " + std::string{type};
+  if (f.size() < 4) invalid(line, what + " expects X Y TH \"\" ICON \"name\", got " + quote(rest));
+  MapPoint p;
+  p.kind = *kind;
+  p.type = f[0];
+  const auto limit = static_cast<double>(max_coordinate);
+  p.position.x = cairn_number(f[1], line, what + " x", limit) / 1000.0;
+  p.position.y = cairn_number(f[2], line, what + " y", limit) / 1000.0;
+  p.heading_deg = cairn_number(f[3], line, what + " heading", 1e6);
+  if (f.size() >= 7) p.name = f[6];
+  points.push_back(std::move(p));
 }
 
 // "Keyword: a b" with exactly `n` fields after the keyword.
@@ -122,6 +197,8 @@ void header_line(std::string_view line, std::size_t number, Header& h) {
     set_count(h.num_points);
   } else if (keyword == "NumLines") {
     set_count(h.num_lines);
+  } else if (keyword == "Cairn") {
+    cairn_line(line.substr(static_cast<std::size_t>(first.data() + first.size() - line.data())), number, h.points);
   } else if (keyword == "Resolution") {
     const auto f = fields_of<1>(line, number, first, 1);
     std::int64_t mm = 0;
@@ -258,6 +335,7 @@ Loaded<LoadedMap> build(std::string_view text, const LoadOptions& options) {
   m.frame.resolution_m = resolution_m;
   m.frame.origin_x_m = static_cast<double>(b.min.x) / 1000.0;
   m.frame.origin_y_m = static_cast<double>(b.min.y) / 1000.0;
+  m.points = p.header.points;
   GridMap& g = m.grid;
   g.width = static_cast<std::int32_t>(span_x);
   g.height = static_cast<std::int32_t>(span_y);

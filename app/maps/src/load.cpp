@@ -21,7 +21,7 @@
 namespace fastnav::maps {
 namespace {
 
-constexpr double default_resolution_m = 1.0;
+constexpr double default_resolution_m = kDefaultResolutionM;
 
 struct FileCloser {
   void operator()(std::FILE* f) const noexcept { std::fclose(f); }
@@ -146,6 +146,42 @@ const char* to_string(MapFormat f) noexcept {
       return "aria";
   }
   return "?";
+}
+
+const char* to_string(PointKind k) noexcept {
+  switch (k) {
+    case PointKind::goal:
+      return "goal";
+    case PointKind::dock:
+      return "dock";
+    case PointKind::home:
+      return "home";
+  }
+  return "?";
+}
+
+const MapPoint* find_point(const LoadedMap& map, PointKind kind, std::string_view name) noexcept {
+  for (const MapPoint& p : map.points) {
+    if (p.kind == kind && p.name == name) return &p;
+  }
+  return nullptr;
+}
+
+const MapPoint* first_point(const LoadedMap& map, PointKind kind) noexcept {
+  for (const MapPoint& p : map.points) {
+    if (p.kind == kind) return &p;
+  }
+  return nullptr;
+}
+
+std::string point_names(const LoadedMap& map, PointKind kind) {
+  std::string out;
+  for (const MapPoint& p : map.points) {
+    if (p.kind != kind) continue;
+    if (!out.empty()) out += ", ";
+    out += "'" + p.name + "'";
+  }
+  return out;
 }
 
 Loaded<LoadedMap> load_map(const std::string& path, const LoadOptions& options) noexcept {

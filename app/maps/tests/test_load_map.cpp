@@ -47,7 +47,7 @@ TEST_CASE("load_map tells the formats apart by first bytes, then by name", "[loa
 TEST_CASE("load_map: the Moving AI and image frames; the ROS frame comes from its YAML", "[load]") {
   const maps::test::TempDir dir;
   const maps::LoadedMap a = loaded(dir.write("a.map", movingai_text));
-  CHECK(a.frame.resolution_m == 1.0);
+  CHECK(a.frame.resolution_m == 0.1);  // maps::kDefaultResolutionM, as in every command
   CHECK(a.frame.origin_x_m == 0.0);
   CHECK(a.grid.cells == std::vector<fastnav::core::Cost>{cost::free_space, cost::lethal, cost::free_space, cost::free_space,
                                                          cost::free_space, cost::lethal});
@@ -67,7 +67,7 @@ TEST_CASE("a plain image is read with ROS's default thresholds, dark = occupied"
   const maps::LoadedMap m = loaded(dir.write("plain.pgm", pgm_text));
   CHECK(m.grid.cells == std::vector<fastnav::core::Cost>{cost::lethal, cost::lethal, cost::unknown, cost::unknown,
                                                          cost::free_space, cost::free_space});
-  CHECK(m.frame.resolution_m == 1.0);
+  CHECK(m.frame.resolution_m == 0.1);
   maps::LoadOptions options;
   options.resolution_m = 0.05;
   const auto direct = maps::load_image_map(dir.file("plain.pgm"), options);

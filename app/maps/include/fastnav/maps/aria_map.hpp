@@ -17,9 +17,14 @@
 // (default 0.1 m): segments with a supercover rasteriser (no diagonal gaps), points as their
 // cell, both lethal; every other cell is free. The grid covers MinPos..MaxPos, widened to
 // LineMinPos..LineMaxPos when those are given (or the data's bounds when none is); the frame's
-// origin is that lower-left corner, in metres. The header's other keywords (Cairn:, MapInfo:,
-// Resolution: (the scan's, in mm), PointsAreSorted:, ...) are read past; "2D-Map-Ex..." first
-// lines are accepted. NumPoints / NumLines, when present, must match the sections.
+// origin is that lower-left corner, in metres, so a point's map-frame metres are its ARIA
+// millimetres / 1000 (the pose MobileSim/AMRISim report on that map).
+// Named points, `Cairn: TYPE X Y TH "description" ICON "name" ...` (X, Y mm, TH degrees; the
+// quoted fields may hold blanks and " \ escapes), become LoadedMap::points: Goal and
+// GoalWithHeading goals, Dock... docks, RobotHome and Home homes. Other Cairn types
+// (ForbiddenLine, ...) and the header's other keywords (MapInfo:, Resolution: (the scan's, in
+// mm), PointsAreSorted:, ...) are read past; "2D-Map-Ex..." first lines are accepted.
+// NumPoints / NumLines, when present, must match the sections.
 #include <string>
 #include <string_view>
 

@@ -6,12 +6,18 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "fastnav/maps/movingai.hpp"
 
 namespace fastnav::maps {
 
 enum class MapFormat : std::uint8_t { movingai, ros_yaml, image, aria };
+
+/// Metres per cell of a map that does not say (Moving AI, plain images; ARIA's raster): the
+/// paper's 10 cm cells, the same in every command.
+inline constexpr double kDefaultResolutionM = 0.1;
 
 /// Name as used on the command line and in JSON: "movingai", "ros", "image", "aria". O(1).
 const char* to_string(MapFormat f) noexcept;
@@ -28,19 +34,50 @@ struct MapFrame {
   double origin_yaw_rad = 0.0;
 };
 
+/// A point in the map frame, metres.
+struct PointM {
+  double x = 0.0;
+  double y = 0.0;
+};
+
+/// What a named point of a map is for (ARIA's Cairn lines; other formats have none).
+enum class PointKind : std::uint8_t { goal, dock, home };
+
+/// "goal", "dock", "home". O(1).
+const char* to_string(PointKind k) noexcept;
+
+/// A named point of a map: ARIA's `Cairn: Goal|GoalWithHeading X Y TH "" ICON "name"` (goal),
+/// `Cairn: Dock...` (dock; Dock, DockLynx, ...), `Cairn: RobotHome|Home ...` (home).
+struct MapPoint {
+  PointKind kind = PointKind::goal;
+  std::string type;          ///< the Cairn type as written, e.g. "GoalWithHeading"
+  std::string name;          ///< the last quoted field, unescaped; may be empty or hold spaces
+  PointM position;           ///< map-frame metres (ARIA's millimetres / 1000)
+  double heading_deg = 0.0;  ///< counter-clockwise from the map's x axis
+};
+
 struct LoadedMap {
   GridMap grid;  ///< cells are core::Cost: free_space, levels 1..252, lethal, unknown
   MapFrame frame;
   MapFormat format = MapFormat::movingai;
+  std::vector<MapPoint> points;  ///< named points in file order (ARIA maps only)
 };
+
+/// The first point of `kind` named `name` (exact, case-sensitive), or null. O(points).
+const MapPoint* find_point(const LoadedMap& map, PointKind kind, std::string_view name) noexcept;
+/// The first point of `kind`, or null. O(points).
+const MapPoint* first_point(const LoadedMap& map, PointKind kind) noexcept;
+/// The names of the points of `kind`, quoted and comma-separated ("'room1', 'Taller 2'"),
+/// empty if there are none. O(points).
+std::string point_names(const LoadedMap& map, PointKind kind);
 
 struct LoadOptions {
   /// Empty: chosen from the file's first bytes ("\x89PNG" / "P1".."P6" image, "2D-Map" ARIA,
   /// "type octile" Moving AI), then its name (.yaml/.yml ROS; .png/.pgm/.pbm/.ppm/.pnm image).
   std::optional<MapFormat> format;
   /// Metres per cell for formats that do not carry it (Moving AI, plain images), and the
-  /// cell size ARIA maps (millimetre coordinates) are rasterised into. 0: the format's default
-  /// (1.0 for Moving AI and images, 0.1 for ARIA). Must be finite and >= 0. ROS maps ignore it.
+  /// cell size ARIA maps (millimetre coordinates) are rasterised into. 0: the default, 0.1 m
+  /// for every format (kDefaultResolutionM). Must be finite and >= 0. ROS maps ignore it.
   double resolution_m = 0.0;
   /// Maps with more cells are refused before their cells are allocated: the memory bound.
   std::int64_t max_cells = std::int64_t{1} << 26;
@@ -52,15 +89,12 @@ struct LoadOptions {
 Loaded<LoadedMap> load_map(const std::string& path, const LoadOptions& options = {}) noexcept;
 
 /// A plain image (PNG, PBM/PGM/PPM) as a map: ROS's default rule (trinary, 0.65 / 0.196, dark
-/// = occupied), resolution options.resolution_m (default 1.0), origin 0.
+/// = occupied), resolution options.resolution_m (default 0.1), origin 0.
 /// Time and memory O(file size + pixels).
 Loaded<LoadedMap> load_image_map(const std::string& path, const LoadOptions& options = {}) noexcept;
 
 /// Cell <-> map-frame metres with `frame`: the cell's centre, and the cell holding a point.
-struct PointM {
-  double x = 0.0;
-  double y = 0.0;
-};
+/// (Cells here are the file's: row 0 at the top. core_grid.hpp gives the navigator's.)
 /// Centre of `cell` (which may lie outside the map) in the map frame. O(1).
 PointM cell_centre_m(const MapFrame& frame, std::int32_t map_height, core::CellXY cell) noexcept;
 /// The cell whose square holds `p` (a point on a lower or left edge belongs to that cell).
