@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -164,11 +165,20 @@ int run(int argc, char** argv, const Platform& platform) {
   std::string start_text, goal_text;
   auto* ru = app.add_subcommand("run", "the navigation controller on a real link: a Pioneer, MobileSim/AMRISim or fastnav-robot-sim");
   ru->add_option("--robot", run_args.robot, "tcp:HOST:PORT or serial:DEVICE[@BAUD]")->required()->option_text("ADDRESS");
-  ru->add_option("--map", run_args.map, "the known map, a Moving AI .map file")->required()->option_text("FILE");
-  ru->add_option("--resolution", run_args.resolution_m, "metres per map cell (default 0.1)")
+  ru->add_option("--map", run_args.map,
+                 "the known map: Moving AI .map, ROS map_server .yaml, PNG/PGM image, ARIA .map")
+      ->required()
+      ->option_text("FILE");
+  ru->add_option("--resolution", run_args.resolution_m,
+                 "metres per cell of a Moving AI map or an image, and ARIA's raster (default 0.1)")
       ->check(number_in(0.01, 10.0, "a cell size from 0.01 to 10 m"));
-  ru->add_option("--start", start_text, "x,y,heading: metres, metres, degrees")->required()->option_text("X,Y,DEG");
-  ru->add_option("--goal", goal_text, "x,y in metres")->required()->option_text("X,Y");
+  ru->add_option("--start", start_text,
+                 "x,y,heading in the map frame (metres, metres, degrees), or dock|home: the ARIA map's dock or home")
+      ->required()
+      ->option_text("X,Y,DEG|dock|home");
+  ru->add_option("--goal", goal_text, "x,y in the map frame (metres), or the name of one of the ARIA map's goals")
+      ->required()
+      ->option_text("X,Y|NAME");
   ru->add_option("--mode", run_args.mode, "m1, m2 or fastnav (default)")->check(CLI::IsMember({"m1", "m2", "fastnav"}));
   ru->add_option("--config", run_args.config, "a JSON object of profile parameters")->option_text("FILE");
   ru->add_option("--set", run_args.set, "override a profile parameter, KEY=VALUE (repeatable)")->option_text("KEY=VALUE");
@@ -183,16 +193,25 @@ int run(int argc, char** argv, const Platform& platform) {
       ->check(number_in(0.1, 1000.0, "a rate from 0.1 to 1000 Hz"));
   ru->callback([&] {
     char tail = 0;
-    if (std::sscanf(start_text.c_str(), "%lf,%lf,%lf%c", &run_args.start_x, &run_args.start_y,
-                    &run_args.start_heading_deg, &tail) != 3) {
-      std::fprintf(stderr, "fastnav run: --start expects x,y,heading, got '%s'\n", start_text.c_str());
+    if (start_text == "dock" || start_text == "home") {
+      run_args.start_name = start_text;
+    } else if (std::sscanf(start_text.c_str(), "%lf,%lf,%lf%c", &run_args.start_x, &run_args.start_y,
+                           &run_args.start_heading_deg, &tail) != 3 ||
+               !std::isfinite(run_args.start_x) || !std::isfinite(run_args.start_y) ||
+               !std::isfinite(run_args.start_heading_deg)) {
+      std::fprintf(stderr, "fastnav run: --start expects x,y,heading or dock|home, got '%s'\n", start_text.c_str());
       rc = 2;
       return;
     }
-    if (std::sscanf(goal_text.c_str(), "%lf,%lf%c", &run_args.goal_x, &run_args.goal_y, &tail) != 2) {
-      std::fprintf(stderr, "fastnav run: --goal expects x,y, got '%s'\n", goal_text.c_str());
-      rc = 2;
-      return;
+    // Anything that is not x,y is the name of one of the map's goals (checked with the map).
+    if (std::sscanf(goal_text.c_str(), "%lf,%lf%c", &run_args.goal_x, &run_args.goal_y, &tail) != 2 ||
+        !std::isfinite(run_args.goal_x) || !std::isfinite(run_args.goal_y)) {
+      if (goal_text.empty()) {
+        std::fprintf(stderr, "fastnav run: --goal expects x,y or the name of a goal of the map, got ''\n");
+        rc = 2;
+        return;
+      }
+      run_args.goal_name = goal_text;
     }
     rc = run_command(run_args, platform);
   });
@@ -207,8 +226,9 @@ int run(int argc, char** argv, const Platform& platform) {
   pl->add_option("--start", plan.start, "x,y in cells (x column, y row from the top-left), or metres with --metres")
       ->option_text("X,Y");
   pl->add_option("--goal", plan.goal, "x,y, as --start")->option_text("X,Y");
-  pl->add_flag("--metres", plan.metres, "--start and --goal are map-frame metres (x right, y up)");
-  pl->add_option("--resolution", plan.resolution_m, "metres per cell for maps that do not say (default: the format's)")
+  pl->add_flag("--metres", plan.metres,
+               "--start and --goal are map-frame metres (x right, y up; the frame of fastnav run and fastnav-robot-sim)");
+  pl->add_option("--resolution", plan.resolution_m, "metres per cell for maps that do not say (Moving AI, images; ARIA's raster; default 0.1)")
       ->check(number_in(1e-6, 1e6, "a cell size from 1e-6 to 1e6 m"));
   add_heuristic_options(*pl, plan_heuristic, plan.weight);
   pl->add_option("--connectivity", plan.connectivity, "4 or 8 neighbours (default 8)")->check(CLI::IsMember({4, 8}));
@@ -234,7 +254,7 @@ int run(int argc, char** argv, const Platform& platform) {
   sw->add_option("--start", sweep.start, "x,y in cells, or metres with --metres (required with --map)")->option_text("X,Y");
   sw->add_option("--goal", sweep.goal, "x,y, as --start (required with --map)")->option_text("X,Y");
   sw->add_flag("--metres", sweep.metres, "--start and --goal are map-frame metres (x right, y up)");
-  sw->add_option("--resolution", sweep.resolution_m, "metres per cell for maps that do not say")
+  sw->add_option("--resolution", sweep.resolution_m, "metres per cell for maps that do not say (default 0.1)")
       ->check(number_in(1e-6, 1e6, "a cell size from 1e-6 to 1e6 m"));
   sw->add_option("--figure-size", sweep_figure_size, "size of the built-in map in cells (default 200x160)")->option_text("WxH");
   sw->add_option("--connectivity", sweep.connectivity, "4 or 8 neighbours (default 8: the paper's Diagonals)")

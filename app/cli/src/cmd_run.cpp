@@ -3,10 +3,12 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
+#include <optional>
 
 #include "commands.hpp"
 #include "profile_overrides.hpp"
-#include "fastnav/maps/movingai.hpp"
+#include "fastnav/maps/core_grid.hpp"
+#include "fastnav/maps/load.hpp"
 #include "fastnav/navigator/navigator.hpp"
 #include "stats.hpp"
 
@@ -52,6 +54,70 @@ hal::NavigatorState telemetry_state(nav::NavState s) noexcept {
   }
   return hal::NavigatorState::unknown;
 }
+
+/// Where the run starts and ends, map-frame metres.
+struct Ends {
+  double start_x = 0, start_y = 0, start_heading_deg = 0;
+  double goal_x = 0, goal_y = 0;
+};
+
+std::string metres(double x, double y) {
+  char text[80];
+  std::snprintf(text, sizeof text, "(%.3f, %.3f)", x, y);
+  return text;
+}
+
+/// Empty if (x, y) lies on a cell of the known map that is not an obstacle, else why not.
+std::string check_place(double x, double y, const core::GridView& grid, const core::GridFrame& frame) {
+  const core::CellXY c = frame.cell_of(core::Vec2{static_cast<float>(x), static_cast<float>(y)});
+  if (!grid.contains(c)) {
+    const core::Vec2 lo = frame.origin_m;
+    const core::Vec2 hi = lo + frame.resolution_m * core::Vec2{static_cast<float>(grid.width), static_cast<float>(grid.height)};
+    return metres(x, y) + " is outside the map, which spans " + metres(lo.x(), lo.y()) + " to " + metres(hi.x(), hi.y()) +
+           " m";
+  }
+  if (grid.at(c) == core::cost::lethal) return metres(x, y) + " is in an obstacle of the map";
+  return {};
+}
+
+/// The start (x,y,heading or the map's dock/home) and the goal (x,y or a named goal of the map),
+/// checked against the map; nothing (after one line on stderr) when they cannot be used.
+std::optional<Ends> resolve_ends(const RunArgs& a, const maps::LoadedMap& map, const core::GridView& grid,
+                                 const core::GridFrame& frame) {
+  Ends e{a.start_x, a.start_y, a.start_heading_deg, a.goal_x, a.goal_y};
+  if (!a.start_name.empty()) {
+    const maps::PointKind kind = a.start_name == "dock" ? maps::PointKind::dock : maps::PointKind::home;
+    const maps::MapPoint* p = maps::first_point(map, kind);
+    if (!p) {
+      std::fprintf(stderr, "fastnav run: --start %s: %s has no %s (an ARIA map's 'Cairn: %s' line)\n", a.start_name.c_str(),
+                   a.map.c_str(), a.start_name.c_str(), kind == maps::PointKind::dock ? "Dock" : "RobotHome");
+      return std::nullopt;
+    }
+    e.start_x = p->position.x;
+    e.start_y = p->position.y;
+    e.start_heading_deg = p->heading_deg;
+  }
+  if (!a.goal_name.empty()) {
+    const maps::MapPoint* p = maps::find_point(map, maps::PointKind::goal, a.goal_name);
+    if (!p) {
+      const std::string names = maps::point_names(map, maps::PointKind::goal);
+      std::fprintf(stderr, "fastnav run: --goal '%s' is neither x,y (metres) nor a goal of %s (%s)\n", a.goal_name.c_str(),
+                   a.map.c_str(), names.empty() ? "it has no named goals" : ("its goals: " + names).c_str());
+      return std::nullopt;
+    }
+    e.goal_x = p->position.x;
+    e.goal_y = p->position.y;
+  }
+  if (const std::string why = check_place(e.start_x, e.start_y, grid, frame); !why.empty()) {
+    std::fprintf(stderr, "fastnav run: --start %s\n", why.c_str());
+    return std::nullopt;
+  }
+  if (const std::string why = check_place(e.goal_x, e.goal_y, grid, frame); !why.empty()) {
+    std::fprintf(stderr, "fastnav run: --goal %s\n", why.c_str());
+    return std::nullopt;
+  }
+  return e;
+}
 }  // namespace
 
 int run_command(const RunArgs& a, const Platform& platform) {
@@ -64,16 +130,24 @@ int run_command(const RunArgs& a, const Platform& platform) {
     std::fprintf(stderr, "fastnav run: %s\n", error.c_str());
     return 2;
   }
-  const auto map = maps::load_movingai_map(a.map);
-  if (!map) {
-    std::fprintf(stderr, "fastnav run: --map %s\n", map.error.c_str());
+  // The map, the start and the goal, all checked before anything is opened: a usage error
+  // exits 2 before the robot is contacted.
+  maps::LoadOptions load_options;
+  load_options.resolution_m = a.resolution_m;
+  const auto loaded = maps::load_map(a.map, load_options);
+  if (!loaded) {
+    std::fprintf(stderr, "fastnav run: --map %s\n", loaded.error.c_str());
     return 2;
   }
+  const maps::LoadedMap& map = *loaded.value;
   auto grid = std::make_unique<core::Grid<kMaxSide, kMaxSide>>();
-  if (maps::copy_to_grid(*map.value, *grid) != core::GridStatus::ok) {
-    std::fprintf(stderr, "fastnav run: --map %s: over %d x %d cells\n", a.map.c_str(), kMaxSide, kMaxSide);
+  core::GridFrame frame;
+  if (const std::string error = maps::to_core_grid(map, *grid, frame); !error.empty()) {
+    std::fprintf(stderr, "fastnav run: --map %s: %s\n", a.map.c_str(), error.c_str());
     return 2;
   }
+  const std::optional<Ends> ends = resolve_ends(a, map, grid->view(), frame);
+  if (!ends) return 2;
   // The telemetry output first: a bad endpoint is a usage error, before the robot is touched.
   std::unique_ptr<hal::TelemetrySink> telemetry;
   if (!a.telemetry.empty()) {
@@ -107,10 +181,10 @@ int run_command(const RunArgs& a, const Platform& platform) {
   nav::NavigatorSetup setup;
   const core::GridView view = grid->view();
   setup.known_map = &view;
-  setup.frame = core::GridFrame{static_cast<float>(a.resolution_m), core::Vec2::Zero()};
-  setup.start = core::Pose2{{static_cast<float>(a.start_x), static_cast<float>(a.start_y)},
-                            core::deg_to_rad(static_cast<float>(a.start_heading_deg))};
-  setup.goal = {static_cast<float>(a.goal_x), static_cast<float>(a.goal_y)};
+  setup.frame = frame;
+  setup.start = core::Pose2{{static_cast<float>(ends->start_x), static_cast<float>(ends->start_y)},
+                            core::deg_to_rad(static_cast<float>(ends->start_heading_deg))};
+  setup.goal = {static_cast<float>(ends->goal_x), static_cast<float>(ends->goal_y)};
   setup.profile = *profile;
   if (a.trace) setup.trace = [](const std::string& line) { std::fprintf(stderr, "  %s\n", line.c_str()); };
   const std::string error = navigator.start(setup);
@@ -152,7 +226,14 @@ int run_command(const RunArgs& a, const Platform& platform) {
                      {"final_x_m", pose.position.x()},
                      {"final_y_m", pose.position.y()},
                      {"cycle_p99_us", cycle.p99},
-                     {"robot", a.robot}};
+                     {"robot", a.robot},
+                     {"map_format", maps::to_string(map.format)},
+                     {"start_x_m", ends->start_x},
+                     {"start_y_m", ends->start_y},
+                     {"start_heading_deg", ends->start_heading_deg},
+                     {"goal_x_m", ends->goal_x},
+                     {"goal_y_m", ends->goal_y}};
+    if (!a.goal_name.empty()) j["goal_name"] = a.goal_name;
     if (telemetry) {
       j["telemetry"] = a.telemetry;
       j["telemetry_records"] = telemetry->records();

@@ -74,10 +74,12 @@ int replan_bench_command(const ReplanBenchArgs& args);
 
 struct RunArgs {
   std::string robot;  ///< tcp:HOST:PORT or serial:DEVICE[@BAUD]
-  std::string map;    ///< Moving AI .map: the known map
-  double resolution_m = 0.1;
-  double start_x = 0, start_y = 0, start_heading_deg = 0;
-  double goal_x = 0, goal_y = 0;
+  std::string map;    ///< the known map: any format maps::load_map reads
+  double resolution_m = 0.1;  ///< metres per cell for maps without one (Moving AI, images; ARIA's raster)
+  double start_x = 0, start_y = 0, start_heading_deg = 0;  ///< map-frame metres, degrees
+  std::string start_name;     ///< "dock" or "home": the map's own pose instead of start_x/y/heading
+  double goal_x = 0, goal_y = 0;  ///< map-frame metres
+  std::string goal_name;      ///< a named goal of the map instead of goal_x/y
   std::string mode = "fastnav";
   std::string config;            ///< a JSON object of profile parameters
   std::vector<std::string> set;  ///< KEY=VALUE profile overrides, after the config file

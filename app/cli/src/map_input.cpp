@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "fastnav/maps/core_grid.hpp"
+
 namespace fastnav::cli {
 namespace {
 
@@ -65,7 +67,13 @@ std::optional<core::CellXY> parse_point(const std::string& text, bool metres, co
     error = "expects x,y in metres, got '" + text + "'";
     return std::nullopt;
   }
-  return maps::cell_at_m(in.map.frame, in.map.grid.height, p);
+  // The navigator's own conversion (maps::to_core_grid's frame, cell y up), turned back into
+  // the file's row: `fastnav run` and `fastnav-robot-sim` put the same numbers in the same
+  // cell. Only a turned ROS map, which those refuse, goes through cell_at_m's rotation.
+  if (!maps::check_core_frame(in.map.frame).empty()) return maps::cell_at_m(in.map.frame, in.map.grid.height, p);
+  const core::CellXY c =
+      maps::core_frame(in.map.frame).cell_of(core::Vec2{static_cast<float>(p.x), static_cast<float>(p.y)});
+  return maps::core_cell(in.map.grid.height, c);
 }
 
 std::string to_string(core::CellXY c) {

@@ -28,7 +28,7 @@ std::string load_map_file(const std::string& path, double resolution_m, MapInput
 std::string build_figure_map(const offline::FigureMapSpec& spec, MapInput& out);
 
 /// Parses "x,y": two integers (cells) or, with `metres`, two numbers in the map frame turned
-/// into the cell that holds the point. A point outside the map gives a cell outside it (the
+/// into the cell that holds the point, as the navigator's frame (maps::core_frame) finds it. A point outside the map gives a cell outside it (the
 /// planner answers start_outside / goal_outside). Nothing on malformed text; `error` says why.
 std::optional<core::CellXY> parse_point(const std::string& text, bool metres, const MapInput& in, std::string& error);
 
