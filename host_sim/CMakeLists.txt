@@ -2,7 +2,6 @@
 # robot side of the Pioneer protocol. Host code: it may use the heap, not in its per-step work.
 add_library(fastnav_host_sim STATIC
   src/world.cpp
-  src/world_file.cpp
   src/sonar_ring.cpp
   src/pioneer_model.cpp
   src/simulated_base.cpp
@@ -12,7 +11,7 @@ add_library(fastnav::host_sim ALIAS fastnav_host_sim)
 target_include_directories(fastnav_host_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE src)
 target_link_libraries(fastnav_host_sim
   PUBLIC fastnav::core fastnav::hal fastnav::pioneer_protocol
-  PRIVATE fastnav::maps fastnav_warnings)
+  PRIVATE fastnav_warnings)
 
 if(FASTNAV_BUILD_TESTS)
   add_executable(host_sim_tests

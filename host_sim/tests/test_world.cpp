@@ -1,9 +1,6 @@
 #include <catch2/catch.hpp>
-#include <cstdio>
-#include <fstream>
 
 #include "fastnav/host_sim/world.hpp"
-#include "fastnav/host_sim/world_file.hpp"
 
 using namespace fastnav;
 using host_sim::World;
@@ -32,28 +29,4 @@ TEST_CASE("disc contact: touches a wall only when it overlaps the wall's cells",
   // Outside the grid counts as lethal, however far.
   CHECK_FALSE(w.disc_free({-50.0F, 3.0F}, 0.25F));
   CHECK_FALSE(w.disc_free({1e9F, 3.0F}, 0.25F));
-}
-
-TEST_CASE("world file: a Moving AI map loads at the resolution asked for", "[world]") {
-  const host_sim::WorldLoad load = host_sim::load_world_file(std::string(FASTNAV_SHARED_DIR) + "/movingai/arena.map", 0.2F);
-  REQUIRE(load);
-  const World& w = *load.world;
-  CHECK(w.grid().width() == 49);
-  CHECK(w.grid().height() == 49);
-  CHECK(w.frame().resolution_m == 0.2F);
-  CHECK(w.grid().at({0, 0}) == core::cost::lethal);
-}
-
-TEST_CASE("world file: errors are values naming the file", "[world]") {
-  const host_sim::WorldLoad missing = host_sim::load_world_file("/nonexistent/x.map", 0.1F);
-  CHECK_FALSE(missing);
-  CHECK(missing.error.find("/nonexistent/x.map") != std::string::npos);
-  const host_sim::WorldLoad bad_res = host_sim::load_world_file(std::string(FASTNAV_SHARED_DIR) + "/movingai/arena.map", 0.0F);
-  CHECK_FALSE(bad_res);
-  const std::string path = "host_sim_test_garbage.map";
-  { std::ofstream(path) << "this is not a map\n"; }
-  const host_sim::WorldLoad garbage = host_sim::load_world_file(path, 0.1F);
-  CHECK_FALSE(garbage);
-  CHECK_FALSE(garbage.error.empty());
-  std::remove(path.c_str());
 }

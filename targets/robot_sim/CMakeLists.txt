@@ -4,6 +4,7 @@ find_package(CLI11 REQUIRED)
 add_executable(fastnav-robot-sim
   main.cpp
   options.cpp
-  serve.cpp)
+  serve.cpp
+  world_file.cpp)
 target_link_libraries(fastnav-robot-sim PRIVATE
-  fastnav::host_sim fastnav::posix CLI11::CLI11 fastnav_warnings)
+  fastnav::host_sim fastnav::maps fastnav::posix CLI11::CLI11 fastnav_warnings)

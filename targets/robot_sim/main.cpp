@@ -5,11 +5,12 @@
 #include <cstdio>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "fastnav/host_sim/world.hpp"
-#include "fastnav/host_sim/world_file.hpp"
 #include "options.hpp"
 #include "serve.hpp"
+#include "world_file.hpp"
 
 namespace {
 volatile std::sig_atomic_t g_stop = 0;
@@ -46,22 +47,44 @@ int main(int argc, char** argv) {
   const robot_sim::Options& o = *parsed.options;
 
   std::optional<host_sim::World> world;
+  std::vector<maps::MapPoint> points;
   if (o.world_file.empty()) {
     world.emplace(host_sim::World::room(8.0F, 6.0F, o.resolution_m));
   } else {
-    host_sim::WorldLoad load = host_sim::load_world_file(o.world_file, o.resolution_m);
+    robot_sim::WorldLoad load = robot_sim::load_world_file(o.world_file, o.resolution_m);
     if (!load) return fail(2, "fastnav-robot-sim: --world " + load.error);
     world = std::move(load.world);
+    points = std::move(load.points);
   }
 
   core::Pose2 start{world->centre_m(), 0.0F};
   if (o.has_start) start = core::Pose2{{o.start_x_m, o.start_y_m}, core::deg_to_rad(o.start_heading_deg)};
+  if (!o.start_name.empty()) {
+    const maps::PointKind kind = o.start_name == "dock" ? maps::PointKind::dock : maps::PointKind::home;
+    const maps::MapPoint* p = nullptr;
+    for (const maps::MapPoint& q : points) {
+      if (q.kind == kind) {
+        p = &q;
+        break;
+      }
+    }
+    if (!p) {
+      return fail(2, "fastnav-robot-sim: --start " + o.start_name + ": " +
+                         (o.world_file.empty() ? std::string("the built-in room") : o.world_file) + " has no " +
+                         o.start_name + " (an ARIA map's 'Cairn: " + (kind == maps::PointKind::dock ? "Dock" : "RobotHome") +
+                         "' line)");
+    }
+    start = core::Pose2{{static_cast<float>(p->position.x), static_cast<float>(p->position.y)},
+                        core::deg_to_rad(static_cast<float>(p->heading_deg))};
+  }
   host_sim::ModelParams params;
   params.seed = o.seed;
   const std::string where = metres(start.position.x(), start.position.y());
   if (!world->contains(start.position)) {
-    return fail(2, "fastnav-robot-sim: --start " + where + " is outside the world, which spans (0, 0) to " +
-                       metres(world->size_m().x(), world->size_m().y()) + " m");
+    const core::Vec2 lo = world->frame().origin_m;
+    const core::Vec2 hi = lo + world->size_m();
+    return fail(2, "fastnav-robot-sim: --start " + where + " is outside the world, which spans " +
+                       metres(lo.x(), lo.y()) + " to " + metres(hi.x(), hi.y()) + " m");
   }
   if (!world->disc_free(start.position, params.footprint_radius_m)) {
     return fail(2, "fastnav-robot-sim: --start " + where + " puts the robot's 250 mm footprint in an obstacle");

@@ -43,9 +43,14 @@ ParsedOptions parse_options(int argc, char** argv) {
   auto* tcp_opt = app.add_option("--tcp", tcp, "serve TCP at HOST:PORT (default 127.0.0.1:8101; port 0 picks one)");
   auto* pty_opt = app.add_option("--pty", o.pty_link, "create a pty with a symlink at LINK and serve it");
   tcp_opt->excludes(pty_opt);
-  app.add_option("--world", o.world_file, "Moving AI .map file (default: an empty 8 m x 6 m room)");
-  app.add_option("--resolution", resolution, "metres per map cell (default 0.1)");
-  app.add_option("--start", start, "start pose x,y,heading (m, m, deg; default the world's middle, 0)");
+  app.add_option("--world", o.world_file,
+                 "the world map: Moving AI .map, ROS map_server .yaml, PNG/PGM image, ARIA .map "
+                 "(default: an empty 8 m x 6 m room)");
+  app.add_option("--resolution", resolution,
+                 "metres per cell of a Moving AI map or an image, and ARIA's raster (default 0.1)");
+  app.add_option("--start", start,
+                 "start pose x,y,heading in the map frame (m, m, deg), or dock|home: the ARIA map's dock or "
+                 "home (default the world's middle, 0)");
   app.add_option("--realtime-factor", o.realtime_factor, "simulated seconds per wall-clock second (default 1)");
   app.add_option("--seed", o.seed, "seed of the sonar and odometry noise (default 1)");
   app.add_option("--name", o.name, "robot name in the SYNC2 and CONFIG replies");
@@ -66,9 +71,11 @@ ParsedOptions parse_options(int argc, char** argv) {
   }
   if (!(resolution > 0.0) || !std::isfinite(resolution)) return bad("--resolution must be a positive number of metres");
   o.resolution_m = static_cast<float>(resolution);
-  if (!start.empty()) {
+  if (start == "dock" || start == "home") {
+    o.start_name = start;
+  } else if (!start.empty()) {
     if (!parse_start(start, o.start_x_m, o.start_y_m, o.start_heading_deg)) {
-      return bad("--start expects x,y,heading (metres, metres, degrees), got '" + start + "'");
+      return bad("--start expects x,y,heading (metres, metres, degrees) or dock|home, got '" + start + "'");
     }
     o.has_start = true;
   }

@@ -12,10 +12,11 @@ struct Options {
   std::string tcp_host = "127.0.0.1";
   std::uint16_t tcp_port = 8101;  ///< 0: the OS picks one (printed)
   std::string pty_link;
-  std::string world_file;          ///< empty: the built-in 8 m x 6 m room
+  std::string world_file;          ///< empty: the built-in 8 m x 6 m room; else any map app/maps reads
   float resolution_m = 0.1F;
   bool has_start = false;          ///< else the world's middle, heading 0
-  float start_x_m = 0.0F, start_y_m = 0.0F, start_heading_deg = 0.0F;
+  float start_x_m = 0.0F, start_y_m = 0.0F, start_heading_deg = 0.0F;  ///< map-frame metres, degrees
+  std::string start_name;          ///< "dock" or "home": the world map's own pose (has_start false)
   double realtime_factor = 1.0;
   std::uint64_t seed = 1;
   std::string name = "fastnav-robot-sim";
