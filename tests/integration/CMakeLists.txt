@@ -26,6 +26,14 @@ add_test(NAME "run: fastnav run drives fastnav-robot-sim round an unknown box ov
 add_test(NAME "run: fastnav run drives fastnav-robot-sim round an unknown box over a pty" COMMAND ${check_probe} run-pty)
 add_test(NAME "run: a bad --config is refused with the reason, before connecting" COMMAND ${check_probe} run-bad-config)
 
+# The maps a user already has (issue 12, item 7): every format app/maps reads, in its own frame.
+set(check_map_frames ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_map_frames.py
+    $<TARGET_FILE:fastnav> $<TARGET_FILE:fastnav-robot-sim>)
+add_test(NAME "run: an ARIA map's home and dock to its named goals, in the simulator's ground truth" COMMAND ${check_map_frames} run-aria-goal)
+add_test(NAME "run: a ROS map with an origin, world and known map alike, in the simulator's ground truth" COMMAND ${check_map_frames} run-ros)
+add_test(NAME "run: plan --metres and run put the same numbers at the same place" COMMAND ${check_map_frames} plan-run-agree)
+add_test(NAME "run: bad maps, goal names, dock/home and places exit 2 before connecting" COMMAND ${check_map_frames} errors)
+
 # --- The host bridge (issue #7) ---------------------------------------------------------
 # On the host (no AF_CAN): a Pioneer session through two bridges over the UDP stand-in for
 # vcan, the in-process tunnel with PioneerBase, and the tools end to end.
