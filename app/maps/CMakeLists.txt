@@ -36,14 +36,14 @@ set(FASTNAV_MAPS_READER_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/ros_map.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/aria_map.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/map_frame.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/core_grid.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/load.cpp)
 
 add_library(fastnav_maps STATIC
   ${FASTNAV_MAPS_READER_SOURCES}
   src/write_ros_map.cpp
   src/write_image_map.cpp
-  src/write_movingai.cpp)
+  src/write_movingai.cpp
+  src/core_grid.cpp)  # the core frame (Eigen): not a reader, so not in the fuzz targets' sources
 add_library(fastnav::maps ALIAS fastnav_maps)
 target_include_directories(fastnav_maps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(fastnav_maps PUBLIC fastnav::core
