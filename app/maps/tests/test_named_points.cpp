@@ -89,7 +89,7 @@ TEST_CASE("aria points: through load_map, and absent from a map without Cairn li
   CHECK(maps::point_names(*plain.value, maps::PointKind::goal).empty());
 }
 
-TEST_CASE("aria points: RobotHome and Home; a goal without a name; DockLynx is a dock", "[maps][aria][points]") {
+TEST_CASE("aria points: RobotHome and Home, a goal without a name, DockLynx is a dock", "[maps][aria][points]") {
   const maps::LoadedMap m = parsed(
       "2D-Map\nMinPos: 0 0\nMaxPos: 1000 1000\n"
       "Cairn: Home 100 200 0 \"\" ICON \"h\"\n"
