@@ -14,6 +14,7 @@ add_library(fastnav_cli STATIC
   src/cmd_replan_bench.cpp
   src/cmd_sim.cpp
   src/cmd_run.cpp
+  src/known_map.cpp
   src/profile_overrides.cpp
   src/sim_run.cpp
   src/map_input.cpp

@@ -36,6 +36,8 @@ set(FASTNAV_MAPS_READER_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/ros_map.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/aria_map.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/map_frame.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/loaded_map.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/load_text.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/load.cpp)
 
 add_library(fastnav_maps STATIC

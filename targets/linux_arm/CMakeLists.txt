@@ -1,9 +1,9 @@
 # targets/linux_arm: fastnav-arm, the navigation controller for the robot's onboard computer
 # (aarch64 or armhf Linux): `run` (the controller on a Pioneer over serial or TCP) and `probe`,
 # the same commands as the host tool's, from the same sources (app/cli), over the same
-# backends (hal/pioneer, hal/posix) and controller (app/navigator), with the Moving AI map
-# reader (app/maps/src/movingai.cpp: the one reader that needs no library). Without the host
-# tool's offline commands, other map formats and simulator, so it needs no Boost, libpng,
+# backends (hal/pioneer, hal/posix) and controller (app/navigator), with the map readers that
+# need no library (app/maps: Moving AI and ARIA/MobileSim, through maps::load_text_map, and
+# maps::to_core_grid). Without the host tool's offline commands, other map formats and simulator, so it needs no Boost, libpng,
 # yaml-cpp or netpbm built for the target: CLI11 and nlohmann-json are header-only. Configure with a toolchains/ file and
 # -DFASTNAV_BUILD_HOST=OFF -DFASTNAV_BUILD_LINUX_ARM=ON (scripts/cross-test does).
 find_package(CLI11 REQUIRED)
@@ -27,7 +27,12 @@ add_executable(fastnav-arm
   ${_cli}/src/cmd_probe.cpp
   ${_cli}/src/profile_overrides.cpp
   ${_cli}/src/stats.cpp
+  ${_cli}/src/known_map_text.cpp
   ${_maps}/src/movingai.cpp
+  ${_maps}/src/aria_map.cpp
+  ${_maps}/src/load_text.cpp
+  ${_maps}/src/loaded_map.cpp
+  ${_maps}/src/core_grid.cpp
   ${_maps}/src/file_bytes.cpp)
 target_include_directories(fastnav-arm PRIVATE ${_cli}/include ${_cli}/src ${_maps}/include ${_maps}/src)
 target_link_libraries(fastnav-arm PRIVATE

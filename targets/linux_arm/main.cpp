@@ -93,26 +93,21 @@ int main(int argc, char** argv) {
   std::string start_text, goal_text;
   auto* ru = app.add_subcommand("run", "the navigation controller on a real link: a Pioneer, MobileSim/AMRISim or fastnav-robot-sim");
   ru->add_option("--robot", run_args.robot, "tcp:HOST:PORT or serial:DEVICE[@BAUD]")->required()->option_text("ADDRESS");
-  ru->add_option("--map", run_args.map, "the known map, a Moving AI .map file")->required()->option_text("FILE");
-  ru->add_option("--resolution", run_args.resolution_m, "metres per map cell (default 0.1)")
+  ru->add_option("--map", run_args.map, "the known map: a Moving AI .map or an ARIA/MobileSim .map file")
+      ->required()
+      ->option_text("FILE");
+  ru->add_option("--resolution", run_args.resolution_m, cli::kRunResolutionHelp)
       ->check(number_in(0.01, 10.0, "a cell size from 0.01 to 10 m"));
-  ru->add_option("--start", start_text, "x,y,heading: metres, metres, degrees")->required()->option_text("X,Y,DEG");
-  ru->add_option("--goal", goal_text, "x,y in metres")->required()->option_text("X,Y");
+  ru->add_option("--start", start_text, cli::kRunStartHelp)->required()->option_text("X,Y,DEG|dock|home");
+  ru->add_option("--goal", goal_text, cli::kRunGoalHelp)->required()->option_text("X,Y|NAME");
   ru->add_option("--mode", run_args.mode, "m1, m2 or fastnav (default)")->check(CLI::IsMember({"m1", "m2", "fastnav"}));
   ru->add_option("--config", run_args.config, "a JSON object of profile parameters")->option_text("FILE");
   ru->add_option("--set", run_args.set, "override a profile parameter, KEY=VALUE (repeatable)")->option_text("KEY=VALUE");
   ru->add_flag("--json", run_args.json, "print one JSON object");
   ru->add_flag("--trace", run_args.trace, "print the controller's events to stderr");
   ru->callback([&] {
-    char tail = 0;
-    if (std::sscanf(start_text.c_str(), "%lf,%lf,%lf%c", &run_args.start_x, &run_args.start_y,
-                    &run_args.start_heading_deg, &tail) != 3) {
-      std::fprintf(stderr, "fastnav-arm run: --start expects x,y,heading, got '%s'\n", start_text.c_str());
-      rc = 2;
-      return;
-    }
-    if (std::sscanf(goal_text.c_str(), "%lf,%lf%c", &run_args.goal_x, &run_args.goal_y, &tail) != 2) {
-      std::fprintf(stderr, "fastnav-arm run: --goal expects x,y, got '%s'\n", goal_text.c_str());
+    if (const std::string error = cli::parse_run_places(start_text, goal_text, run_args); !error.empty()) {
+      std::fprintf(stderr, "fastnav-arm run: %s\n", error.c_str());
       rc = 2;
       return;
     }

@@ -2,7 +2,6 @@
 
 #include <CLI/CLI.hpp>
 #include <cctype>
-#include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -169,14 +168,12 @@ int run(int argc, char** argv, const Platform& platform) {
                  "the known map: Moving AI .map, ROS map_server .yaml, PNG/PGM image, ARIA .map")
       ->required()
       ->option_text("FILE");
-  ru->add_option("--resolution", run_args.resolution_m,
-                 "metres per cell of a Moving AI map or an image, and ARIA's raster (default 0.1)")
+  ru->add_option("--resolution", run_args.resolution_m, kRunResolutionHelp)
       ->check(number_in(0.01, 10.0, "a cell size from 0.01 to 10 m"));
-  ru->add_option("--start", start_text,
-                 "x,y,heading in the map frame (metres, metres, degrees), or dock|home: the ARIA map's dock or home")
+  ru->add_option("--start", start_text, kRunStartHelp)
       ->required()
       ->option_text("X,Y,DEG|dock|home");
-  ru->add_option("--goal", goal_text, "x,y in the map frame (metres), or the name of one of the ARIA map's goals")
+  ru->add_option("--goal", goal_text, kRunGoalHelp)
       ->required()
       ->option_text("X,Y|NAME");
   ru->add_option("--mode", run_args.mode, "m1, m2 or fastnav (default)")->check(CLI::IsMember({"m1", "m2", "fastnav"}));
@@ -192,26 +189,10 @@ int run(int argc, char** argv, const Platform& platform) {
                  "telemetry records per second (default: one per control cycle)")
       ->check(number_in(0.1, 1000.0, "a rate from 0.1 to 1000 Hz"));
   ru->callback([&] {
-    char tail = 0;
-    if (start_text == "dock" || start_text == "home") {
-      run_args.start_name = start_text;
-    } else if (std::sscanf(start_text.c_str(), "%lf,%lf,%lf%c", &run_args.start_x, &run_args.start_y,
-                           &run_args.start_heading_deg, &tail) != 3 ||
-               !std::isfinite(run_args.start_x) || !std::isfinite(run_args.start_y) ||
-               !std::isfinite(run_args.start_heading_deg)) {
-      std::fprintf(stderr, "fastnav run: --start expects x,y,heading or dock|home, got '%s'\n", start_text.c_str());
+    if (const std::string error = parse_run_places(start_text, goal_text, run_args); !error.empty()) {
+      std::fprintf(stderr, "fastnav run: %s\n", error.c_str());
       rc = 2;
       return;
-    }
-    // Anything that is not x,y is the name of one of the map's goals (checked with the map).
-    if (std::sscanf(goal_text.c_str(), "%lf,%lf%c", &run_args.goal_x, &run_args.goal_y, &tail) != 2 ||
-        !std::isfinite(run_args.goal_x) || !std::isfinite(run_args.goal_y)) {
-      if (goal_text.empty()) {
-        std::fprintf(stderr, "fastnav run: --goal expects x,y or the name of a goal of the map, got ''\n");
-        rc = 2;
-        return;
-      }
-      run_args.goal_name = goal_text;
     }
     rc = run_command(run_args, platform);
   });

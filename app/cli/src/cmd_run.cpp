@@ -2,6 +2,7 @@
 // fastnav-robot-sim), with a map file, a start pose and a goal.
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <optional>
 
@@ -9,6 +10,7 @@
 #include "profile_overrides.hpp"
 #include "fastnav/maps/core_grid.hpp"
 #include "fastnav/maps/load.hpp"
+#include "known_map.hpp"
 #include "fastnav/navigator/navigator.hpp"
 #include "stats.hpp"
 
@@ -120,6 +122,23 @@ std::optional<Ends> resolve_ends(const RunArgs& a, const maps::LoadedMap& map, c
 }
 }  // namespace
 
+std::string parse_run_places(const std::string& start_text, const std::string& goal_text, RunArgs& a) {
+  char tail = 0;
+  if (start_text == "dock" || start_text == "home") {
+    a.start_name = start_text;
+  } else if (std::sscanf(start_text.c_str(), "%lf,%lf,%lf%c", &a.start_x, &a.start_y, &a.start_heading_deg, &tail) != 3 ||
+             !std::isfinite(a.start_x) || !std::isfinite(a.start_y) || !std::isfinite(a.start_heading_deg)) {
+    return "--start expects x,y,heading or dock|home, got '" + start_text + "'";
+  }
+  // Anything that is not x,y is the name of one of the map's goals (looked up with the map).
+  if (std::sscanf(goal_text.c_str(), "%lf,%lf%c", &a.goal_x, &a.goal_y, &tail) != 2 || !std::isfinite(a.goal_x) ||
+      !std::isfinite(a.goal_y)) {
+    if (goal_text.empty()) return "--goal expects x,y or the name of a goal of the map, got ''";
+    a.goal_name = goal_text;
+  }
+  return {};
+}
+
 int run_command(const RunArgs& a, const Platform& platform) {
   auto profile = nav::named_profile(a.mode);
   if (!profile) {
@@ -134,7 +153,7 @@ int run_command(const RunArgs& a, const Platform& platform) {
   // exits 2 before the robot is contacted.
   maps::LoadOptions load_options;
   load_options.resolution_m = a.resolution_m;
-  const auto loaded = maps::load_map(a.map, load_options);
+  const auto loaded = load_known_map(a.map, load_options);
   if (!loaded) {
     std::fprintf(stderr, "fastnav run: --map %s\n", loaded.error.c_str());
     return 2;

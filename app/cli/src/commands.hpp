@@ -89,6 +89,15 @@ struct RunArgs {
   double telemetry_hz = 0;  ///< 0: one record per control cycle
 };
 int run_command(const RunArgs& args, const Platform& platform);
+/// Reads `--start` (x,y,heading or dock|home) and `--goal` (x,y, else a goal's name) into `a`.
+/// Empty on success, else the message (without the program's name). O(text).
+std::string parse_run_places(const std::string& start_text, const std::string& goal_text, RunArgs& a);
+/// The help texts of run's map options, shared by fastnav and fastnav-arm.
+inline constexpr const char* kRunResolutionHelp =
+    "metres per cell of a Moving AI map or an image, and ARIA's raster (default 0.1)";
+inline constexpr const char* kRunStartHelp =
+    "x,y,heading in the map frame (metres, metres, degrees), or dock|home: the ARIA map's dock or home";
+inline constexpr const char* kRunGoalHelp = "x,y in the map frame (metres), or the name of one of the ARIA map's goals";
 
 struct PlanArgs {
   std::string map;             ///< a map file (any format maps::load_map reads); empty with `figure`

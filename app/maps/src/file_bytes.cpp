@@ -13,6 +13,30 @@ struct FileCloser {
 };
 }  // namespace
 
+bool read_file_head(const std::string& path, std::string& head, std::string& error) {
+  const std::unique_ptr<std::FILE, FileCloser> f(std::fopen(path.c_str(), "rb"));
+  if (!f) {
+    error = "cannot open file: " + std::generic_category().message(errno);
+    return false;
+  }
+  std::array<char, 64> buf{};
+  const std::size_t n = std::fread(buf.data(), 1, buf.size(), f.get());
+  if (std::ferror(f.get()) != 0) {
+    error = "cannot read file: " + std::generic_category().message(errno);
+    return false;
+  }
+  head.assign(buf.data(), n);
+  return true;
+}
+
+std::string_view first_token(std::string_view s) noexcept {
+  if (s.substr(0, 3) == "\xEF\xBB\xBF") s.remove_prefix(3);
+  const std::size_t start = s.find_first_not_of(" \t\r\n");
+  if (start == std::string_view::npos) return {};
+  s.remove_prefix(start);
+  return s.substr(0, s.find_first_of(" \t\r\n"));
+}
+
 bool read_file_bytes(const std::string& path, std::string& out, std::string& error, std::size_t limit) {
   out.clear();
   const std::unique_ptr<std::FILE, FileCloser> f(std::fopen(path.c_str(), "rb"));

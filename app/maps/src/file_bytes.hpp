@@ -33,6 +33,12 @@ Loaded<T> success(T value) {
   return r;
 }
 
+/// The first bytes of a file (up to 64), or false with an error without the path.
+bool read_file_head(const std::string& path, std::string& head, std::string& error);
+
+/// The first non-blank token of a text, after a UTF-8 byte order mark if there is one.
+std::string_view first_token(std::string_view s) noexcept;
+
 /// A field echoed in an error: quoted and cut short, so a huge token cannot make a huge message.
 std::string quote(std::string_view s);
 

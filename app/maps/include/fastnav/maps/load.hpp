@@ -88,6 +88,12 @@ struct LoadOptions {
 /// naming the file.
 Loaded<LoadedMap> load_map(const std::string& path, const LoadOptions& options = {}) noexcept;
 
+/// A Moving AI or an ARIA map only, chosen by the first bytes ("type", "2D-Map") unless
+/// options.format names one of them: the formats that need no library, for builds without the
+/// image and YAML readers (fastnav-arm). Anything else is an error naming the file. As load_map
+/// otherwise. Time and memory O(cells + file size).
+Loaded<LoadedMap> load_text_map(const std::string& path, const LoadOptions& options = {}) noexcept;
+
 /// A plain image (PNG, PBM/PGM/PPM) as a map: ROS's default rule (trinary, 0.65 / 0.196, dark
 /// = occupied), resolution options.resolution_m (default 0.1), origin 0.
 /// Time and memory O(file size + pixels).

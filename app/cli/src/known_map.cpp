@@ -1,0 +1,9 @@
+#include "known_map.hpp"
+
+namespace fastnav::cli {
+
+maps::Loaded<maps::LoadedMap> load_known_map(const std::string& path, const maps::LoadOptions& options) {
+  return maps::load_map(path, options);
+}
+
+}  // namespace fastnav::cli
