@@ -153,3 +153,23 @@ TEST_CASE("the origin's yaw turns the grid about the origin", "[load][frame]") {
   CHECK(maps::cell_at_m(f, height, p) == fastnav::core::CellXY{3, 1});
   CHECK(maps::cell_at_m(f, height, {9.1, 20.1}) == fastnav::core::CellXY{0, 1});
 }
+
+TEST_CASE("load_text_map: Moving AI and ARIA only (fastnav-arm's reader), others refused naming the file", "[load]") {
+  const maps::test::TempDir dir;
+  const auto m = maps::load_text_map(dir.write("a.map", movingai_text));
+  REQUIRE(m);
+  CHECK(m.value->format == maps::MapFormat::movingai);
+  CHECK(m.value->frame.resolution_m == 0.1);
+  const auto a = maps::load_text_map(dir.write("b.map", "2D-Map\nMinPos: 0 0\nMaxPos: 500 500\n"
+                                                        "Cairn: Goal 100 200 0 \"\" ICON \"g 1\"\nLINES\nDATA\n"));
+  REQUIRE(a);
+  CHECK(a.value->format == maps::MapFormat::aria);
+  REQUIRE(maps::find_point(*a.value, maps::PointKind::goal, "g 1") != nullptr);
+  const std::string pgm = dir.write("c.pgm", pgm_text);
+  CHECK(maps::load_text_map(pgm).error ==
+        pgm + ": not a Moving AI map ('type octile') or an ARIA map ('2D-Map'), the formats this program reads");
+  CHECK(maps::load_text_map(dir.file("missing.map")).error.find("missing.map: cannot open file") != std::string::npos);
+  maps::LoadOptions bad;
+  bad.resolution_m = -1.0;
+  CHECK_FALSE(maps::load_text_map(dir.file("a.map"), bad));
+}
