@@ -23,7 +23,7 @@ if(FASTNAV_BUILD_TESTS)
     tests/test_emulator_handshake.cpp
     tests/test_emulator_commands.cpp
     tests/test_emulator_link.cpp)
-  target_link_libraries(host_sim_tests PRIVATE fastnav_test_main fastnav_test_hexlog fastnav::host_sim fastnav::maps fastnav_warnings)
+  target_link_libraries(host_sim_tests PRIVATE fastnav_test_main fastnav_test_hexlog fastnav::host_sim fastnav_warnings)
   target_include_directories(host_sim_tests PRIVATE tests)
   catch_discover_tests(host_sim_tests TEST_PREFIX "host_sim: ")
 endif()
