@@ -36,13 +36,16 @@ set(FASTNAV_MAPS_READER_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/ros_map.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/aria_map.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/map_frame.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/loaded_map.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/load_text.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/load.cpp)
 
 add_library(fastnav_maps STATIC
   ${FASTNAV_MAPS_READER_SOURCES}
   src/write_ros_map.cpp
   src/write_image_map.cpp
-  src/write_movingai.cpp)
+  src/write_movingai.cpp
+  src/core_grid.cpp)  # the core frame (Eigen): not a reader, so not in the fuzz targets' sources
 add_library(fastnav::maps ALIAS fastnav_maps)
 target_include_directories(fastnav_maps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(fastnav_maps PUBLIC fastnav::core
@@ -59,7 +62,9 @@ if(FASTNAV_BUILD_TESTS)
     tests/test_supercover.cpp
     tests/test_load_map.cpp
     tests/test_map_writers.cpp
-    tests/test_round_trip.cpp)
+    tests/test_round_trip.cpp
+    tests/test_named_points.cpp
+    tests/test_core_grid.cpp)
   target_include_directories(maps_tests PRIVATE tests src)
   target_link_libraries(maps_tests PRIVATE fastnav_test_main fastnav::maps fastnav::core fastnav::png PNG::PNG fastnav_warnings)
   target_compile_definitions(maps_tests PRIVATE FASTNAV_SHARED_DIR="${FASTNAV_SHARED_DIR}")

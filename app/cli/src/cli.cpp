@@ -167,11 +167,18 @@ int run(int argc, char** argv, const Platform& platform) {
   auto* ru = app.add_subcommand("run", "the navigation controller on a real link: a Pioneer, MobileSim/AMRISim or fastnav-robot-sim");
   ru->add_option("--robot", run_args.robot, "tcp:HOST:PORT or serial:DEVICE[@BAUD]")->required()->option_text("ADDRESS");
   add_robot_choice(*ru, run_args.robot_choice);
-  ru->add_option("--map", run_args.map, "the known map, a Moving AI .map file")->required()->option_text("FILE");
-  ru->add_option("--resolution", run_args.resolution_m, "metres per map cell (default 0.1)")
+  ru->add_option("--map", run_args.map,
+                 "the known map: Moving AI .map, ROS map_server .yaml, PNG/PGM image, ARIA .map")
+      ->required()
+      ->option_text("FILE");
+  ru->add_option("--resolution", run_args.resolution_m, kRunResolutionHelp)
       ->check(number_in(0.01, 10.0, "a cell size from 0.01 to 10 m"));
-  ru->add_option("--start", start_text, "x,y,heading: metres, metres, degrees")->required()->option_text("X,Y,DEG");
-  ru->add_option("--goal", goal_text, "x,y in metres")->required()->option_text("X,Y");
+  ru->add_option("--start", start_text, kRunStartHelp)
+      ->required()
+      ->option_text("X,Y,DEG|dock|home");
+  ru->add_option("--goal", goal_text, kRunGoalHelp)
+      ->required()
+      ->option_text("X,Y|NAME");
   ru->add_option("--mode", run_args.mode, "m1, m2 or fastnav (default)")->check(CLI::IsMember({"m1", "m2", "fastnav"}));
   ru->add_option("--config", run_args.config, "a JSON object of profile parameters")->option_text("FILE");
   ru->add_option("--set", run_args.set, "override a profile parameter, KEY=VALUE (repeatable)")->option_text("KEY=VALUE");
@@ -185,15 +192,8 @@ int run(int argc, char** argv, const Platform& platform) {
                  "telemetry records per second (default: one per control cycle)")
       ->check(number_in(0.1, 1000.0, "a rate from 0.1 to 1000 Hz"));
   ru->callback([&] {
-    char tail = 0;
-    if (std::sscanf(start_text.c_str(), "%lf,%lf,%lf%c", &run_args.start_x, &run_args.start_y,
-                    &run_args.start_heading_deg, &tail) != 3) {
-      std::fprintf(stderr, "fastnav run: --start expects x,y,heading, got '%s'\n", start_text.c_str());
-      rc = 2;
-      return;
-    }
-    if (std::sscanf(goal_text.c_str(), "%lf,%lf%c", &run_args.goal_x, &run_args.goal_y, &tail) != 2) {
-      std::fprintf(stderr, "fastnav run: --goal expects x,y, got '%s'\n", goal_text.c_str());
+    if (const std::string error = parse_run_places(start_text, goal_text, run_args); !error.empty()) {
+      std::fprintf(stderr, "fastnav run: %s\n", error.c_str());
       rc = 2;
       return;
     }
@@ -210,8 +210,9 @@ int run(int argc, char** argv, const Platform& platform) {
   pl->add_option("--start", plan.start, "x,y in cells (x column, y row from the top-left), or metres with --metres")
       ->option_text("X,Y");
   pl->add_option("--goal", plan.goal, "x,y, as --start")->option_text("X,Y");
-  pl->add_flag("--metres", plan.metres, "--start and --goal are map-frame metres (x right, y up)");
-  pl->add_option("--resolution", plan.resolution_m, "metres per cell for maps that do not say (default: the format's)")
+  pl->add_flag("--metres", plan.metres,
+               "--start and --goal are map-frame metres (x right, y up; the frame of fastnav run and fastnav-robot-sim)");
+  pl->add_option("--resolution", plan.resolution_m, "metres per cell for maps that do not say (Moving AI, images; ARIA's raster; default 0.1)")
       ->check(number_in(1e-6, 1e6, "a cell size from 1e-6 to 1e6 m"));
   add_heuristic_options(*pl, plan_heuristic, plan.weight);
   pl->add_option("--connectivity", plan.connectivity, "4 or 8 neighbours (default 8)")->check(CLI::IsMember({4, 8}));
@@ -237,7 +238,7 @@ int run(int argc, char** argv, const Platform& platform) {
   sw->add_option("--start", sweep.start, "x,y in cells, or metres with --metres (required with --map)")->option_text("X,Y");
   sw->add_option("--goal", sweep.goal, "x,y, as --start (required with --map)")->option_text("X,Y");
   sw->add_flag("--metres", sweep.metres, "--start and --goal are map-frame metres (x right, y up)");
-  sw->add_option("--resolution", sweep.resolution_m, "metres per cell for maps that do not say")
+  sw->add_option("--resolution", sweep.resolution_m, "metres per cell for maps that do not say (default 0.1)")
       ->check(number_in(1e-6, 1e6, "a cell size from 1e-6 to 1e6 m"));
   sw->add_option("--figure-size", sweep_figure_size, "size of the built-in map in cells (default 200x160)")->option_text("WxH");
   sw->add_option("--connectivity", sweep.connectivity, "4 or 8 neighbours (default 8: the paper's Diagonals)")

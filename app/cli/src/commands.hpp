@@ -75,10 +75,12 @@ int replan_bench_command(const ReplanBenchArgs& args);
 
 struct RunArgs {
   std::string robot;  ///< tcp:HOST:PORT or serial:DEVICE[@BAUD]
-  std::string map;    ///< Moving AI .map: the known map
-  double resolution_m = 0.1;
-  double start_x = 0, start_y = 0, start_heading_deg = 0;
-  double goal_x = 0, goal_y = 0;
+  std::string map;    ///< the known map: any format maps::load_map reads
+  double resolution_m = 0.1;  ///< metres per cell for maps without one (Moving AI, images; ARIA's raster)
+  double start_x = 0, start_y = 0, start_heading_deg = 0;  ///< map-frame metres, degrees
+  std::string start_name;     ///< "dock" or "home": the map's own pose instead of start_x/y/heading
+  double goal_x = 0, goal_y = 0;  ///< map-frame metres
+  std::string goal_name;      ///< a named goal of the map instead of goal_x/y
   std::string mode = "fastnav";
   std::string config;            ///< a JSON object of profile parameters
   std::vector<std::string> set;  ///< KEY=VALUE profile overrides, after the config file
@@ -89,6 +91,15 @@ struct RunArgs {
   RobotChoice robot_choice;  ///< --robot-model, --robot-params
 };
 int run_command(const RunArgs& args, const Platform& platform);
+/// Reads `--start` (x,y,heading or dock|home) and `--goal` (x,y, else a goal's name) into `a`.
+/// Empty on success, else the message (without the program's name). O(text).
+std::string parse_run_places(const std::string& start_text, const std::string& goal_text, RunArgs& a);
+/// The help texts of run's map options, shared by fastnav and fastnav-arm.
+inline constexpr const char* kRunResolutionHelp =
+    "metres per cell of a Moving AI map or an image, and ARIA's raster (default 0.1)";
+inline constexpr const char* kRunStartHelp =
+    "x,y,heading in the map frame (metres, metres, degrees), or dock|home: the ARIA map's dock or home";
+inline constexpr const char* kRunGoalHelp = "x,y in the map frame (metres), or the name of one of the ARIA map's goals";
 
 struct PlanArgs {
   std::string map;             ///< a map file (any format maps::load_map reads); empty with `figure`

@@ -47,7 +47,7 @@ TEST_CASE("load_map tells the formats apart by first bytes, then by name", "[loa
 TEST_CASE("load_map: the Moving AI and image frames; the ROS frame comes from its YAML", "[load]") {
   const maps::test::TempDir dir;
   const maps::LoadedMap a = loaded(dir.write("a.map", movingai_text));
-  CHECK(a.frame.resolution_m == 1.0);
+  CHECK(a.frame.resolution_m == 0.1);  // maps::kDefaultResolutionM, as in every command
   CHECK(a.frame.origin_x_m == 0.0);
   CHECK(a.grid.cells == std::vector<fastnav::core::Cost>{cost::free_space, cost::lethal, cost::free_space, cost::free_space,
                                                          cost::free_space, cost::lethal});
@@ -67,7 +67,7 @@ TEST_CASE("a plain image is read with ROS's default thresholds, dark = occupied"
   const maps::LoadedMap m = loaded(dir.write("plain.pgm", pgm_text));
   CHECK(m.grid.cells == std::vector<fastnav::core::Cost>{cost::lethal, cost::lethal, cost::unknown, cost::unknown,
                                                          cost::free_space, cost::free_space});
-  CHECK(m.frame.resolution_m == 1.0);
+  CHECK(m.frame.resolution_m == 0.1);
   maps::LoadOptions options;
   options.resolution_m = 0.05;
   const auto direct = maps::load_image_map(dir.file("plain.pgm"), options);
@@ -152,4 +152,24 @@ TEST_CASE("the origin's yaw turns the grid about the origin", "[load][frame]") {
   CHECK(p.y == Approx(23.5));
   CHECK(maps::cell_at_m(f, height, p) == fastnav::core::CellXY{3, 1});
   CHECK(maps::cell_at_m(f, height, {9.1, 20.1}) == fastnav::core::CellXY{0, 1});
+}
+
+TEST_CASE("load_text_map: Moving AI and ARIA only (fastnav-arm's reader), others refused naming the file", "[load]") {
+  const maps::test::TempDir dir;
+  const auto m = maps::load_text_map(dir.write("a.map", movingai_text));
+  REQUIRE(m);
+  CHECK(m.value->format == maps::MapFormat::movingai);
+  CHECK(m.value->frame.resolution_m == 0.1);
+  const auto a = maps::load_text_map(dir.write("b.map", "2D-Map\nMinPos: 0 0\nMaxPos: 500 500\n"
+                                                        "Cairn: Goal 100 200 0 \"\" ICON \"g 1\"\nLINES\nDATA\n"));
+  REQUIRE(a);
+  CHECK(a.value->format == maps::MapFormat::aria);
+  REQUIRE(maps::find_point(*a.value, maps::PointKind::goal, "g 1") != nullptr);
+  const std::string pgm = dir.write("c.pgm", pgm_text);
+  CHECK(maps::load_text_map(pgm).error ==
+        pgm + ": not a Moving AI map ('type octile') or an ARIA map ('2D-Map'), the formats this program reads");
+  CHECK(maps::load_text_map(dir.file("missing.map")).error.find("missing.map: cannot open file") != std::string::npos);
+  maps::LoadOptions bad;
+  bad.resolution_m = -1.0;
+  CHECK_FALSE(maps::load_text_map(dir.file("a.map"), bad));
 }
