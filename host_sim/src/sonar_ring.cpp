@@ -3,7 +3,7 @@
 namespace fastnav::host_sim {
 
 SonarRing::SonarRing(const core::SonarRing& ring, const core::SonarParams& params, std::uint64_t seed) noexcept
-    : ring_(ring), params_(params), rng_(seed) {}
+    : ring_(ring), params_(params), rng_(seed), other_banks_rng_(seed ^ 0x72656172ULL) {}
 
 void SonarRing::advance(hal::Micros dt_us, const World& world, const core::Pose2& robot) noexcept {
   if (!enabled_ || dt_us <= 0) return;
@@ -14,7 +14,9 @@ void SonarRing::advance(hal::Micros dt_us, const World& world, const core::Pose2
       const std::size_t n = bank + next_;
       if (n >= ring_.count || !ring_.present[n]) continue;
       const core::Pose2 sensor = core::compose(robot, ring_.units[n].pose());
-      latest_[n] = core::simulate_sonar(world.view(), world.frame(), sensor, params_, rng_);
+      // The first bank keeps its own noise stream, so a robot's front ring reads the same
+      // whether or not it has other arrays.
+      latest_[n] = core::simulate_sonar(world.view(), world.frame(), sensor, params_, bank == 0 ? rng_ : other_banks_rng_);
       fired_at_[n] = ++shots_;
     }
     next_ = static_cast<std::uint8_t>((next_ + 1U) % kSonarBank);

@@ -34,6 +34,18 @@ add_test(NAME "run: a ROS map with an origin, world and known map alike, in the 
 add_test(NAME "run: plan --metres and run put the same numbers at the same place" COMMAND ${check_map_frames} plan-run-agree)
 add_test(NAME "run: bad maps, goal names, dock/home and places exit 2 before connecting" COMMAND ${check_map_frames} errors)
 
+# Every robot of the family (issue 12): the simulator emulates a model, fastnav decodes it with
+# that model's parameters; the simulator's ground truth judges.
+set(check_models ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_models.py
+    $<TARGET_FILE:fastnav> $<TARGET_FILE:fastnav-robot-sim>)
+foreach(_model IN ITEMS p2dx p2de p3dx p3dx-sh p3at-sh amigo)
+  add_test(NAME "models: fastnav run drives a ${_model} to its goal, within 0.10 m in the ground truth" COMMAND ${check_models} run ${_model})
+  add_test(NAME "models: fastnav probe --drive on a ${_model} reports within 2 % of what it drove in truth" COMMAND ${check_models} probe-drive ${_model})
+endforeach()
+add_test(NAME "models: a robot of an unknown subclass is refused, naming it and --robot-params / --robot-model" COMMAND ${check_models} unknown-subclass)
+add_test(NAME "models: --robot-params over the entry it names; a malformed file exits 2 naming file, line and key" COMMAND ${check_models} params-file)
+add_test(NAME "models: a profile faster than the robot's CONFIG is clamped, and the clamp reported" COMMAND ${check_models} config-clamp)
+
 # --- The host bridge (issue #7) ---------------------------------------------------------
 # On the host (no AF_CAN): a Pioneer session through two bridges over the UDP stand-in for
 # vcan, the in-process tunnel with PioneerBase, and the tools end to end.

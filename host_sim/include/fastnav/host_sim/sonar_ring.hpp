@@ -56,7 +56,8 @@ class SonarRing {
  private:
   core::SonarRing ring_;
   core::SonarParams params_;
-  core::Random rng_;
+  core::Random rng_;              ///< the first bank's noise
+  core::Random other_banks_rng_;  ///< every other bank's
   bool enabled_ = true;
   hal::Micros cycle_us_ = 40 * hal::kMicrosPerMilli;
   hal::Micros since_fire_us_ = 0;
