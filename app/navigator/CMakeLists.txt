@@ -2,6 +2,7 @@
 add_library(fastnav_navigator STATIC
   src/profile.cpp
   src/control.cpp
+  src/escape.cpp
   src/navigator.cpp)
 add_library(fastnav::navigator ALIAS fastnav_navigator)
 target_include_directories(fastnav_navigator PUBLIC include PRIVATE src)

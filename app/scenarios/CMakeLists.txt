@@ -6,7 +6,9 @@ add_library(fastnav_scenarios STATIC
   src/layout.cpp
   src/fixed_scenarios.cpp
   src/office_1000.cpp
+  src/generator.cpp
   src/random_scenario.cpp
+  src/docked_scenario.cpp
   src/make_scenario.cpp)
 add_library(fastnav::scenarios ALIAS fastnav_scenarios)
 target_include_directories(fastnav_scenarios PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE src)
@@ -16,6 +18,7 @@ if(FASTNAV_BUILD_TESTS)
   add_executable(scenarios_tests
     tests/test_paper_room.cpp
     tests/test_random_scenario.cpp
+    tests/test_docked_scenario.cpp
     tests/test_office_1000.cpp
     tests/test_make_scenario.cpp)
   target_include_directories(scenarios_tests PRIVATE tests)

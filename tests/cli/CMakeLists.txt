@@ -28,6 +28,7 @@ add_test(NAME "cli: occupancy-eval reaches its targets on both worlds" COMMAND $
 set(check_sim ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_sim.py $<TARGET_FILE:fastnav>)
 add_test(NAME "sim: the paper's Table 3, both modes, both obstacle sets arrive" COMMAND ${check_sim} table)
 add_test(NAME "sim: a seed range: JSON per run and a summary, deterministic" COMMAND ${check_sim} seeds)
+add_test(NAME "sim: docked starts (facing a wall, in pockets, beside boxes), seeds 1..40: all right, no contact" COMMAND ${check_sim} docked)
 add_test(NAME "sim: one run, profile overrides by --set and --config" COMMAND ${check_sim} single)
 add_test(NAME "sim: bad scenarios, seeds, parameters and files exit 2" COMMAND ${check_sim} bad-input)
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """`fastnav sim` end to end: the paper's Table 3, seed ranges, pictures, JSON keys, bad input.
 
-usage: check_sim.py FASTNAV CASE   (CASE: table, seeds, single, bad-input)
+usage: check_sim.py FASTNAV CASE   (CASE: table, seeds, docked, single, bad-input)
 """
 import json
 import os
@@ -77,6 +77,20 @@ def main():
             return [{k: v for k, v in json.loads(l).items() if k not in timing} for l in text.splitlines() if l.strip()]
         if untimed(q.stdout) != untimed(p.stdout):
             fail("runs must be deterministic for their seeds (all but the timings)", q)
+        print(summary)
+    elif case == "docked":
+        # Starts where robots start (facing a wall 0.05-0.30 m away, in pockets, beside unknown
+        # boxes): every run right, no contact, the same summary keys as --scenario random.
+        p = run(fastnav, "--scenario", "docked", "--seeds", "1..40", "--json")
+        lines = [json.loads(line) for line in p.stdout.splitlines() if line.strip()]
+        summary = lines[-1]
+        for k in SUMMARY_KEYS:
+            if k not in summary:
+                fail(f"summary key {k} missing", p)
+        if p.returncode != 0 or summary["runs"] != 40 or summary["wrong"] != 0 or summary["collisions"] != 0:
+            fail("docked seeds 1..40: every goal's answer right and no contact", p)
+        if any(r["scenario"] != "docked" for r in lines[:-1]):
+            fail("every run names its scenario 'docked'", p)
         print(summary)
     elif case == "single":
         p = run(fastnav, "--scenario", "paper-room", "--obstacles", "1", "--mode", "m1", "--json")

@@ -118,8 +118,8 @@ int run(int argc, char** argv, const Platform& platform) {
   SimArgs sim;
   std::string seeds;
   auto* si = app.add_subcommand("sim", "the navigation controller on the built-in host simulator (the main job)");
-  si->add_option("--scenario", sim.scenario, "paper-room (default), random, office-1000, two-room-office")
-      ->check(CLI::IsMember({"paper-room", "random", "office-1000", "two-room-office"}));
+  si->add_option("--scenario", sim.scenario, "paper-room (default), random, docked (a start facing a wall), office-1000, two-room-office")
+      ->check(CLI::IsMember({"paper-room", "random", "docked", "office-1000", "two-room-office"}));
   si->add_option("--obstacles", sim.obstacles, "paper-room: unknown obstacles, 1 (O1) or 2 (O1 and O2, default), 0")
       ->check(CLI::IsMember({0, 1, 2}));
   si->add_option("--mode", sim.mode, "m1 (paper: 50 mm decision distance, no limiters), m2 (225 mm, limiters), fastnav (default: every echo, limiters)")

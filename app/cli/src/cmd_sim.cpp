@@ -122,12 +122,13 @@ int sim_command(const SimArgs& a, const Platform& platform) {
     return all_arrived ? 0 : 1;
   }
 
-  if (a.scenario == "random") {
+  if (a.scenario == "random" || a.scenario == "docked") {
+    const bool docked = a.scenario == "docked";
     nlohmann::json runs = nlohmann::json::array();
     std::uint32_t arrived = 0, unreachable_reported = 0, unreachable_true = 0, collisions = 0, wrong = 0;
     std::vector<double> replan_us, cycle_us;
     for (std::uint64_t seed = a.seed_from; seed <= a.seed_to; ++seed) {
-      const scenarios::Scenario s = scenarios::random_scenario(seed);
+      const scenarios::Scenario s = docked ? scenarios::docked_scenario(seed) : scenarios::random_scenario(seed);
       std::unique_ptr<nav::Navigator> kept;
       const SimOutcome o = run_scenario(platform, s, SimRunOptions{*profile, seed, a.trace}, &kept);
       if (!a.png.empty() && seed == a.seed_to) {  // the picture shows the last run
@@ -145,7 +146,7 @@ int sim_command(const SimArgs& a, const Platform& platform) {
       wrong += right ? 0U : 1U;
       replan_us.insert(replan_us.end(), o.report.replan_us.begin(), o.report.replan_us.end());
       cycle_us.insert(cycle_us.end(), o.report.cycle_us.begin(), o.report.cycle_us.end());
-      if (a.json) runs.push_back(run_json(o, "random", 0, seed, s));
+      if (a.json) runs.push_back(run_json(o, a.scenario, 0, seed, s));
       else
         std::printf("seed %llu: %-11s truth %-11s %6.1f s %6.2f m %3u replans %2u recoveries %u collisions%s%s\n",
                     static_cast<unsigned long long>(seed), nav::to_string(o.report.state),

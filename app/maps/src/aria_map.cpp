@@ -9,6 +9,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <utility>
 #include <system_error>
 #include <vector>
 
@@ -316,7 +317,7 @@ Loaded<LoadedMap> build(std::string_view text, const LoadOptions& options) {
   if (!std::isfinite(resolution_m) || resolution_m <= 0.0) {
     return detail::fail<LoadedMap>("resolution must be finite and > 0, got " + std::to_string(resolution_m));
   }
-  const Parsed p = parse_text(text);
+  Parsed p = parse_text(text);
   const Bounds b = extent(p);
 
   const double cell_mm = resolution_m * 1000.0;
@@ -335,7 +336,7 @@ Loaded<LoadedMap> build(std::string_view text, const LoadOptions& options) {
   m.frame.resolution_m = resolution_m;
   m.frame.origin_x_m = static_cast<double>(b.min.x) / 1000.0;
   m.frame.origin_y_m = static_cast<double>(b.min.y) / 1000.0;
-  m.points = p.header.points;
+  m.points = std::move(p.header.points);
   GridMap& g = m.grid;
   g.width = static_cast<std::int32_t>(span_x);
   g.height = static_cast<std::int32_t>(span_y);

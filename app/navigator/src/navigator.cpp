@@ -13,6 +13,7 @@
 #include "fastnav/core/replanner.hpp"
 #include "fastnav/core/sonar.hpp"
 #include "fastnav/core/swept_disc.hpp"
+#include "escape.hpp"
 #include "planners.hpp"
 
 namespace fastnav::nav {
@@ -143,6 +144,9 @@ class NavigatorImpl {
   /// How far the rear sonars' current readings leave the body free to back up (0 when none
   /// has reported lately). O(ring).
   float rear_free_m() const;
+  /// Whether the known map has no wall within the robot's radius plus the monitor's margin of
+  /// `at`. O((r / resolution)^2).
+  bool known_disc_free(const core::Vec2& at) const;
   struct Motion {
     float v_mps, w_radps;
   };
@@ -266,6 +270,11 @@ void NavigatorImpl::sense() {
     maps_->occupancy.set_model(model);
     maps_->occupancy.integrate(setup_.frame, sensor, reading, cone, occ);
   }
+  // Where the robot stands is free by definition: an echo inside its own footprint (a sonar
+  // too close to a wall to measure, a cone that grazes the body) must not close its start.
+  // Cells whose centre lies under the body: what the robot touches has its face outside it.
+  // (A bumper's contact cells lie beyond the body's edge: untouched.)
+  maps_->occupancy.forget_disc(setup_.frame, pose_.position, robot_model_.body.radius_m, occ);
   const core::CellSpan costs = fold(occ);
   if (costs.size > 0 && (report_.state == NavState::follow) && (path_blocked() || changes_touch_path(costs)))
     report_.state = NavState::replan;
@@ -343,20 +352,20 @@ std::uint64_t NavigatorImpl::remaining_cost() const {
 void NavigatorImpl::plan(bool periodic) {
   core::CellXY start = setup_.frame.cell_of(pose_.position);
   const core::GridView view = maps_->costmap.view();
+  detail::Escape escape;
   if (view.at(start) >= core::cost::inscribed) {
-    // The robot stands in the inflated zone of something it just sensed: plan from the
-    // nearest free cell around it; the follower drives there first.
-    float best = 1e30F;
-    const core::CellXY c0 = start;
-    for (std::int32_t dy = -6; dy <= 6; ++dy)
-      for (std::int32_t dx = -6; dx <= 6; ++dx) {
-        const core::CellXY c{c0.x + dx, c0.y + dy};
-        const float d = static_cast<float>(dx * dx + dy * dy);
-        if (view.at(c) < core::cost::inscribed && d < best) {
-          best = d;
-          start = c;
-        }
-      }
+    // The robot stands in the inflated zone (at a dock, beside a wall or a box it just sensed):
+    // plan from the nearest cell below the inscribed cost it can reach from where it stands,
+    // through cells of any cost but lethal ones it does not cover; the follower drives that
+    // way out first (escape.hpp).
+    const float res = setup_.frame.resolution_m;
+    const float inscribed = costmap_params().inscribed_radius_m;
+    escape = detail::find_escape(view, start, robot_model_.body.radius_m / res,
+                                 static_cast<std::int32_t>(std::ceil(inscribed / res)) + 3);
+    if (escape.found) {
+      trace("start in the inflated zone: the way out to (%d,%d) is %u cells", escape.exit.x, escape.exit.y, escape.size);
+      start = escape.exit;
+    }
   }
   core::PlanOptions options;
   options.unknown_as = core::cost::free_space;
@@ -401,6 +410,8 @@ void NavigatorImpl::plan(bool periodic) {
   path_index_ = 0;
   path_m_.clear();
   path_m_.push_back(pose_.position);
+  for (std::uint32_t i = 0; escape.found && i + 1 < escape.size; ++i) path_m_.push_back(setup_.frame.center_of(escape.way[i]));
+  if (escape.found) path_m_.push_back(setup_.frame.center_of(escape.exit));
   for (std::uint32_t i = 1; i < span.size; ++i) path_m_.push_back(setup_.frame.center_of(maps_->path.cells[i]));
   if (span.size <= 1) path_m_.push_back(setup_.goal);
   else path_m_.back() = setup_.goal;
@@ -487,7 +498,11 @@ void NavigatorImpl::start_recovery(RecoveryKind kind, const char* why) {
           robot_model_.sonars.has_rear() ? "ground the rear sonars see free" : "covered ground");
     recovery_step_ = RecoveryStep::backup;
   } else {
-    recovery_step_ = kind == RecoveryKind::contact ? RecoveryStep::done : RecoveryStep::rotate;
+    // A contact with no room to back up into at the start (at a dock, facing a wall): turn in
+    // place and look round (the disc turns within its own footprint), then plan again. Later
+    // on, the contact's cells are marked and the plan goes round them.
+    const bool at_start = report_.path_length_m < static_cast<double>(kStartMoveM);
+    recovery_step_ = kind == RecoveryKind::contact && !at_start ? RecoveryStep::done : RecoveryStep::rotate;
   }
   recovery_step_since_ = now();
   turned_ = 0.0F;
@@ -522,6 +537,20 @@ float NavigatorImpl::rear_free_m() const {
   return heard ? std::max(0.0F, free) : 0.0F;
 }
 
+bool NavigatorImpl::known_disc_free(const core::Vec2& at) const {
+  const core::GridFrame& f = setup_.frame;
+  const float r = robot_model_.body.radius_m + setup_.profile.monitor_margin_m;
+  const core::CellXY lo = f.cell_of(at - core::Vec2{r, r}), hi = f.cell_of(at + core::Vec2{r, r});
+  for (std::int32_t y = lo.y; y <= hi.y; ++y)
+    for (std::int32_t x = lo.x; x <= hi.x; ++x) {
+      const core::Vec2 c = f.center_of({x, y});
+      const core::Vec2 near{std::clamp(at.x(), c.x() - 0.5F * f.resolution_m, c.x() + 0.5F * f.resolution_m),
+                            std::clamp(at.y(), c.y() - 0.5F * f.resolution_m, c.y() + 0.5F * f.resolution_m)};
+      if ((near - at).norm() <= r && setup_.known_map->at({x, y}) == core::cost::lethal) return false;
+    }
+  return true;
+}
+
 float NavigatorImpl::safe_backup_m() const {
   const core::Vec2 back = -core::direction(pose_.heading);
   const core::GridView view = maps_->costmap.view();
@@ -530,12 +559,19 @@ float NavigatorImpl::safe_backup_m() const {
   // let into the map); without, only ground the robot has just covered is known to be free.
   const bool rear_seen = robot_model_.sonars.has_rear();
   const float rear_free = rear_seen ? rear_free_m() : 0.0F;
+  // At the start there is no covered ground: the known map's free room is what there is.
+  const bool at_start = report_.path_length_m < static_cast<double>(kStartMoveM);
   float safe = 0.0F;
   for (float d = step; d <= setup_.profile.backup_distance_m + 1e-4F; d += step) {
     const core::Vec2 at = pose_.position + d * back;
     if (view.at(setup_.frame.cell_of(at)) >= core::cost::inscribed) break;
     if (rear_seen) {
       if (d > rear_free) break;
+      safe = d;
+      continue;
+    }
+    if (at_start) {
+      if (!known_disc_free(at)) break;
       safe = d;
       continue;
     }

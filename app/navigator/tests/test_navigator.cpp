@@ -264,3 +264,116 @@ TEST_CASE("navigator: odometry that does not start at zero (a robot driven befor
   CHECK(navigator.run() == NavState::arrived);
   CHECK((base.model().true_pose().position - setup.goal).norm() < 0.15F);
 }
+
+// --- Starts where robots start: docked, facing a wall, boxed in on three sides ------------
+
+namespace {
+/// Runs from a start facing the room's east wall (its face at x = 7.9) `gap` away, to a goal
+/// behind the robot; checks arrival and no contact in the ground truth.
+void leaves_the_wall(Run& r, float gap, const char* what) {
+  const float x = 7.9F - 0.25F - gap;
+  const core::Vec2 goal{2.0F, 3.0F};
+  const NavState end = r.go({{x, 3.0F}, 0.0F}, goal);
+  INFO(what << ", gap " << gap << "\n" << r.log);
+  CHECK(end == NavState::arrived);
+  CHECK(r.distance_to(goal) < r.profile.goal_tolerance_m + 0.05F);
+  CHECK(r.base->model().stalled_steps() == 0);
+}
+}  // namespace
+
+TEST_CASE("navigator: a start facing a wall at 0.05, 0.15 and 0.30 m drives away to a goal behind it") {
+  for (const float gap : {0.05F, 0.15F, 0.30F}) {
+    Run r;
+    leaves_the_wall(r, gap, "plain wall");
+  }
+}
+
+TEST_CASE("navigator: a start in a three-sided pocket (a dock), known or not in the map, backs or turns out") {
+  for (const bool known : {true, false}) {
+    for (const float gap : {0.05F, 0.20F}) {
+      Run r;
+      // Sides 0.15 m either side of the robot, 0.8 m deep from the wall, open to the west.
+      for (host_sim::World* w : {&r.world, &r.known}) {
+        if (w == &r.known && !known) continue;
+        box(*w, 7.1F, 3.4F, 7.9F, 3.5F);
+        box(*w, 7.1F, 2.5F, 7.9F, 2.6F);
+      }
+      leaves_the_wall(r, gap, known ? "known pocket" : "unknown pocket");
+    }
+  }
+}
+
+TEST_CASE("navigator: an unknown box beside a start that faces a wall") {
+  for (const float side : {1.0F, -1.0F}) {
+    Run r;
+    // 0.08 m beside the robot's disc, 0.4 m deep along the wall.
+    const float near = 3.0F + side * (0.25F + 0.08F), far = near + side * 0.4F;
+    box(r.world, 7.5F, std::min(near, far), 7.9F, std::max(near, far));
+    leaves_the_wall(r, 0.05F, side > 0 ? "box on the left" : "box on the right");
+  }
+}
+
+namespace {
+/// A robot whose front sonars, too close to a wall to measure, report echoes inside its own
+/// body (some foreign simulators and real transducers below their minimum range do).
+class ShortEchoBase final : public hal::RobotBase {
+ public:
+  explicit ShortEchoBase(hal::RobotBase& base) : base_(base) {}
+  hal::BaseStatus connect(hal::Micros t) override { return base_.connect(t); }
+  hal::BaseStatus enable_motors(bool on) override { return base_.enable_motors(on); }
+  hal::BaseStatus set_velocity(float v, float w) override { return base_.set_velocity(v, w); }
+  hal::BaseStatus stop() override { return base_.stop(); }
+  hal::BaseStatus emergency_stop() override { return base_.emergency_stop(); }
+  hal::BaseStatus poll(hal::RobotState& s, hal::Micros wait) override {
+    const hal::BaseStatus st = base_.poll(s, wait);
+    // For the first second every sonar hears "0.05 m": echo points under the 0.25 m body.
+    if (++polls_ <= 10)
+      for (hal::SonarSample& sonar : s.sonars)
+        if (sonar.fresh) sonar.range_m = 0.05F;
+    return st;
+  }
+  hal::RobotIdentity identity() const override { return base_.identity(); }
+  core::RobotDescription description() const override { return base_.description(); }
+  void disconnect() override { base_.disconnect(); }
+
+ private:
+  hal::RobotBase& base_;
+  int polls_ = 0;
+};
+}  // namespace
+
+TEST_CASE("navigator: echoes inside the robot's own footprint never close its start") {
+  Run r;
+  const core::Pose2 start{{7.55F, 3.0F}, 0.0F};  // a cell centre, 0.10 m from the east wall
+  r.base = std::make_unique<host_sim::SimulatedBase>(r.world, start);
+  REQUIRE(r.base->connect(0) == hal::BaseStatus::ok);
+  ShortEchoBase robot(*r.base);
+  nav::Navigator navigator(robot);
+  nav::NavigatorSetup setup;
+  const core::GridView view = r.known.view();
+  setup.known_map = &view;
+  setup.frame = r.known.frame();
+  setup.start = start;
+  setup.goal = {2.0F, 3.0F};
+  setup.profile = r.profile;
+  REQUIRE(navigator.start(setup).empty());
+  // The sonars hear echoes inside the body: no cell under the footprint turns occupied.
+  auto lethal_under_robot = [&] {
+    int n = 0;
+    for (std::int32_t dy = -3; dy <= 3; ++dy)
+      for (std::int32_t dx = -3; dx <= 3; ++dx) {
+        const core::CellXY o = setup.frame.cell_of(start.position);
+        const core::CellXY c{o.x + dx, o.y + dy};
+        if ((setup.frame.center_of(c) - r.base->model().true_pose().position).norm() <= 0.25F &&
+            navigator.occupancy().state(c) == core::CellState::occupied)
+          ++n;
+      }
+    return n;
+  };
+  for (int i = 0; i < 10; ++i) {
+    (void)navigator.step();
+    CHECK(lethal_under_robot() == 0);
+  }
+  CHECK(navigator.run() == NavState::arrived);
+  CHECK(r.base->model().stalled_steps() == 0);
+}

@@ -5,7 +5,7 @@
 namespace fastnav::scenarios {
 
 const std::vector<std::string>& scenario_names() {
-  static const std::vector<std::string> names{"paper-room", "random", "office-1000", "two-room-office"};
+  static const std::vector<std::string> names{"paper-room", "random", "docked", "office-1000", "two-room-office"};
   return names;
 }
 
@@ -19,6 +19,8 @@ ScenarioOrError make_scenario(std::string_view name, int obstacles, std::uint64_
     out.scenario = paper_room(obstacles);
   } else if (name == "random") {
     out.scenario = random_scenario(seed);
+  } else if (name == "docked") {
+    out.scenario = docked_scenario(seed);
   } else if (name == "office-1000") {
     out.scenario = office_1000();
   } else if (name == "two-room-office") {

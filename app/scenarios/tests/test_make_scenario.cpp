@@ -21,7 +21,7 @@ TEST_CASE("make_scenario: dispatches on the name") {
   CHECK(office.scenario->known->width() == 160);
   CHECK(office.scenario->unknown_obstacles.size() == 4);
   CHECK(office.scenario->goal_reachable_in_truth);
-  CHECK(scenarios::scenario_names().size() == 4);
+  CHECK(scenarios::scenario_names().size() == 5);
 }
 
 TEST_CASE("make_scenario: an unknown name or obstacle count is an error value") {

@@ -145,7 +145,7 @@ struct KeySpec {
 constexpr const char* kFactorWhat = "must be a number > 0 and <= 10000";
 constexpr const char* kLengthWhat = "must be a length in mm, 0..10000";
 constexpr const char* kAccelWhat = "must be 0 (keep) .. 100000";
-constexpr std::array kKeys{
+constexpr KeySpec kKeys[] = {
     KeySpec{"Class", Key::robot_class, Kind::name, 0, 0, false, ""},
     KeySpec{"Subclass", Key::subclass, Kind::name, 0, 0, false, ""},
     KeySpec{"RobotRadius", Key::radius, Kind::number, 0, 4999.999, true, "must be a radius in mm, > 0 and < 5000"},

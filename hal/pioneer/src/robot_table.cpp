@@ -254,7 +254,9 @@ constexpr RobotParams model(std::string_view robot_class, std::string_view subcl
   return p;
 }
 
-constexpr std::array kModels{
+// A plain array: GCC 12 puts a class-template-deduced constexpr std::array in .data (RAM on
+// a microcontroller), an array of the named type in .rodata (flash).
+constexpr RobotParams kModels[] = {
     model("Pioneer", "p2dx", {250, 425, 511, 210, 301}, {2200, 500}, {0.00153, 0.84, 1, 0.268, 0.0056, 20}, 0, 0, kRing_p2dx),
     model("Pioneer", "p2de", {250, 425, 511, 210, 301}, {2200, 500}, {0.00153, 0.969, 1, 0.268, 0.0056, 20}, 0, 0, kRing_p2dx),
     model("Pioneer", "p2df", {250, 425, 511, 210, 301}, {2200, 500}, {0.00153, 0.485, 1, 0.268, 0.006, 20}, 0, 0, kRing_p2dx),

@@ -54,6 +54,15 @@ Scenario two_room_office();
 /// way is drawn again). `goal_reachable_in_truth` is computed either way.
 Scenario random_scenario(std::uint64_t seed);
 
+/// A generated scenario that starts where robots start: the room or office of the same kind as
+/// random_scenario's (odd seeds rooms, even seeds offices, every fifth goal walled off), but
+/// the robot stands 0.05-0.30 m from a solid wall of its start region and faces it (within
+/// 5 degrees). By seed / 2 mod 4: against a plain wall; in a pocket of known walls 0.10-0.25 m
+/// either side of it, 0.6-1.0 m deep, open behind (a dock); in the same pocket made of
+/// walls the map lacks; with an unknown 0.3-0.5 m box 0.05-0.15 m beside it. The other boxes
+/// keep 0.75 m from the start. Deterministic for a seed, as random_scenario.
+Scenario docked_scenario(std::uint64_t seed);
+
 /// A 100 m x 100 m office (1000 x 1000 cells): five east-west and three north-south corridors
 /// 2 m wide, 5 m-wide rooms between them with 1.2 m doors, eight unknown boxes. Start in the
 /// south-west corner room, goal in the north-east one. For timing the controller on a big map.
