@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "commands.hpp"
+#include "fastnav/hal/forwarding_base.hpp"
 #include "profile_overrides.hpp"
 #include "fastnav/maps/core_grid.hpp"
 #include "fastnav/maps/load.hpp"
@@ -21,26 +22,17 @@ constexpr std::int32_t kMaxSide = 1024;
 
 /// The robot base as the navigator sees it, keeping a copy of the newest state it polled (for
 /// the telemetry's motion and flags). Everything else is passed through.
-class StateTap final : public hal::RobotBase {
+class StateTap final : public hal::ForwardingBase {
  public:
-  explicit StateTap(hal::RobotBase& base) : base_(base) {}
-  hal::BaseStatus connect(hal::Micros timeout_us) override { return base_.connect(timeout_us); }
-  hal::BaseStatus enable_motors(bool on) override { return base_.enable_motors(on); }
-  hal::BaseStatus set_velocity(float v_mps, float w_radps) override { return base_.set_velocity(v_mps, w_radps); }
-  hal::BaseStatus stop() override { return base_.stop(); }
-  hal::BaseStatus emergency_stop() override { return base_.emergency_stop(); }
+  using ForwardingBase::ForwardingBase;
   hal::BaseStatus poll(hal::RobotState& state, hal::Micros wait_us) override {
-    const hal::BaseStatus s = base_.poll(state, wait_us);
+    const hal::BaseStatus s = base().poll(state, wait_us);
     if (s == hal::BaseStatus::ok) last_ = state;
     return s;
   }
-  hal::RobotIdentity identity() const override { return base_.identity(); }
-  core::RobotDescription description() const override { return base_.description(); }
-  void disconnect() override { base_.disconnect(); }
   const hal::RobotState& last() const noexcept { return last_; }
 
  private:
-  hal::RobotBase& base_;
   hal::RobotState last_{};
 };
 

@@ -9,7 +9,7 @@ namespace fastnav::cli {
 namespace {
 
 /// The robot edge's distance to the nearest true obstacle cell (searching 2 m around).
-double clearance(const core::GridView& view, const core::GridFrame& f, const core::Vec2& p) {
+double clearance(const core::GridView& view, const core::GridFrame& f, const core::Vec2& p, float radius_m) {
   const core::CellXY c = f.cell_of(p);
   const auto r = static_cast<std::int32_t>(std::ceil(2.0F / f.resolution_m));
   float best = 2.0F;
@@ -24,7 +24,7 @@ double clearance(const core::GridView& view, const core::GridFrame& f, const cor
       const float ey = std::max(0.0F, std::fabs(p.y() - centre.y()) - h);
       best = std::min(best, std::sqrt(ex * ex + ey * ey));
     }
-  return static_cast<double>(best) - 0.25;
+  return static_cast<double>(best - radius_m);
 }
 
 }  // namespace
@@ -60,7 +60,8 @@ SimOutcome run_scenario(const Platform& platform, const scenarios::Scenario& sce
   }
   std::uint64_t stalled_before = 0;
   bool in_contact = false;
-  out.min_clearance_m = clearance(world, scenario.frame, robot->true_pose().position);
+  const float radius = base.description().body.radius_m;
+  out.min_clearance_m = clearance(world, scenario.frame, robot->true_pose().position, radius);
   while (!nav::is_terminal(navigator->step())) {
     const std::uint64_t stalled = robot->contact_steps();
     const bool touching = stalled != stalled_before;
@@ -75,7 +76,7 @@ SimOutcome run_scenario(const Platform& platform, const scenarios::Scenario& sce
     }
     in_contact = touching;
     stalled_before = stalled;
-    out.min_clearance_m = std::min(out.min_clearance_m, clearance(world, scenario.frame, robot->true_pose().position));
+    out.min_clearance_m = std::min(out.min_clearance_m, clearance(world, scenario.frame, robot->true_pose().position, radius));
   }
   out.report = navigator->report();
   out.arrived = out.report.state == nav::NavState::arrived;

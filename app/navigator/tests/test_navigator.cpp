@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "fastnav/hal/forwarding_base.hpp"
 #include "fastnav/host_sim/simulated_base.hpp"
 #include "fastnav/host_sim/world.hpp"
 #include "fastnav/navigator/navigator.hpp"
@@ -316,28 +317,19 @@ TEST_CASE("navigator: an unknown box beside a start that faces a wall") {
 namespace {
 /// A robot whose front sonars, too close to a wall to measure, report echoes inside its own
 /// body (some foreign simulators and real transducers below their minimum range do).
-class ShortEchoBase final : public hal::RobotBase {
+class ShortEchoBase final : public hal::ForwardingBase {
  public:
-  explicit ShortEchoBase(hal::RobotBase& base) : base_(base) {}
-  hal::BaseStatus connect(hal::Micros t) override { return base_.connect(t); }
-  hal::BaseStatus enable_motors(bool on) override { return base_.enable_motors(on); }
-  hal::BaseStatus set_velocity(float v, float w) override { return base_.set_velocity(v, w); }
-  hal::BaseStatus stop() override { return base_.stop(); }
-  hal::BaseStatus emergency_stop() override { return base_.emergency_stop(); }
+  using ForwardingBase::ForwardingBase;
   hal::BaseStatus poll(hal::RobotState& s, hal::Micros wait) override {
-    const hal::BaseStatus st = base_.poll(s, wait);
+    const hal::BaseStatus st = base().poll(s, wait);
     // For the first second every sonar hears "0.05 m": echo points under the 0.25 m body.
     if (++polls_ <= 10)
       for (hal::SonarSample& sonar : s.sonars)
         if (sonar.fresh) sonar.range_m = 0.05F;
     return st;
   }
-  hal::RobotIdentity identity() const override { return base_.identity(); }
-  core::RobotDescription description() const override { return base_.description(); }
-  void disconnect() override { base_.disconnect(); }
 
  private:
-  hal::RobotBase& base_;
   int polls_ = 0;
 };
 }  // namespace
