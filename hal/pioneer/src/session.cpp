@@ -212,8 +212,8 @@ hal::BaseStatus PioneerSession::open(hal::Micros timeout_us) noexcept {
   motion_commanded_ = false;
   last_command_us_ = clock_.now_us();
   hal::Micros config_until = -1;  // set at the first SIP
+  // Until the first SIP, then until the CONFIG reply or its time-out (set at the first SIP).
   while (state_.sequence == 0 || (config_size_ == 0 && clock_.now_us() < config_until)) {
-    if (state_.sequence != 0 && config_until < 0) config_until = std::min(deadline, clock_.now_us() + config_.config_timeout_us);
     const hal::Micros now = clock_.now_us();
     if (state_.sequence == 0 && now >= deadline) {
       open_ = false;
@@ -315,11 +315,14 @@ hal::BaseStatus PioneerSession::set_velocity(float v_mps, float w_radps) noexcep
   if (!std::isfinite(v_mps) || !std::isfinite(w_radps)) return stop();
   // Clamped to the robot's limits (its model's, bounded by CONFIG); VEL goes in the robot's
   // velocity unit (VelConvFactor mm/s), RVEL in deg/s, as ARIA sends them.
+  // A limit of 0 is unknown (a parameter file that gives none): the wire's range bounds it.
   const core::MotionLimits& limits = description_.limits;
-  const double v_max_mm_s = static_cast<double>(limits.max_speed_mps) * 1000.0;
+  const auto or_wire = [](float limit, double wire) { return limit > 0.0F ? static_cast<double>(limit) : wire; };
+  const double v_max_mm_s = or_wire(limits.max_speed_mps, 32.767) * 1000.0;
   const double v_mm_s = std::clamp(static_cast<double>(v_mps) * 1000.0, -v_max_mm_s, v_max_mm_s);
   const std::int32_t v_units = mm_s_to_vel(v_mm_s, params_);
-  const std::int32_t w_deg = clamp_round(static_cast<double>(w_radps) * 180.0 / 3.14159265358979323846, static_cast<double>(limits.max_turn_rate_deg_s));
+  const std::int32_t w_deg = clamp_round(static_cast<double>(w_radps) * 180.0 / 3.14159265358979323846,
+                                         or_wire(limits.max_turn_rate_deg_s, 32767.0));
   hal::BaseStatus s = send(encode_command(Command::vel, v_units));
   if (s == hal::BaseStatus::ok) s = send(encode_command(Command::rvel, w_deg));
   if (s != hal::BaseStatus::ok) return s;
