@@ -88,7 +88,7 @@ int main(int argc, char** argv) {
   pr->add_option("--robot", probe.robot, "tcp:HOST:PORT (MobileSim, AMRISim, fastnav-robot-sim: port 8101) or serial:DEVICE[@BAUD]")
       ->required()
       ->option_text("ADDRESS");
-  cli::add_robot_choice(*pr, probe.robot_choice);
+  cli::add_robot_link_options(*pr, probe.robot_choice);
   pr->add_option("--seconds", probe.seconds, "seconds to watch the SIPs (default 3)")
       ->check(number_in(0.1, 3600.0, "a number of seconds from 0.1 to 3600"));
   pr->add_flag("--drive", probe.drive, "then drive 200 mm/s for 2 s, turn 20 deg/s for 2 s, stop, and report the odometry change");
@@ -99,7 +99,7 @@ int main(int argc, char** argv) {
   std::string start_text, goal_text;
   auto* ru = app.add_subcommand("run", "the navigation controller on a real link: a Pioneer, MobileSim/AMRISim or fastnav-robot-sim");
   ru->add_option("--robot", run_args.robot, "tcp:HOST:PORT or serial:DEVICE[@BAUD]")->required()->option_text("ADDRESS");
-  cli::add_robot_choice(*ru, run_args.robot_choice);
+  cli::add_robot_link_options(*ru, run_args.robot_choice);
   ru->add_option("--map", run_args.map, "the known map: a Moving AI .map or an ARIA/MobileSim .map file")
       ->required()
       ->option_text("FILE");

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <span>
 #include <system_error>
+#include <sys/stat.h>
 #include <unistd.h>
 #include <vector>
 
@@ -215,9 +216,18 @@ fastnav::cli::OpenedRobot open_pioneer_over_can(const std::string& text, const f
   return out;
 }
 
-/// A relay endpoint from its address; listeners and ptys are opened here, at once.
-bool make_relay_endpoint(const std::string& text, const fastnav::hal::Clock& clock, fastnav::bridge::RelayEndpoint& out,
-                         std::string& error, bool& bad_address) {
+/// Whether an open failure of a serial device is worth retrying: a path that exists and is not
+/// a character device (a regular file, a directory) will not become a serial port.
+bool serial_error_is_permanent(const std::string& device) {
+  struct stat st {};
+  return ::stat(device.c_str(), &st) == 0 && !S_ISCHR(st.st_mode);
+}
+
+/// A relay endpoint from its address; listeners and ptys are opened here, at once. Without
+/// `exit_on_loss` every endpoint waits for its peer (opened by the relay's thread, retrying)
+/// and is reopened after a loss; with it, as before: opened at start, and only TCP comes back.
+bool make_relay_endpoint(const std::string& text, const fastnav::hal::Clock& clock, bool exit_on_loss,
+                         fastnav::bridge::RelayEndpoint& out, std::string& error, bool& bad_address) {
   using namespace fastnav;
   auto parsed = bridge::parse_link_endpoint(text);
   if (!parsed) {
@@ -227,10 +237,16 @@ bool make_relay_endpoint(const std::string& text, const fastnav::hal::Clock& clo
   }
   const bridge::LinkEndpoint e = *parsed.value;
   out.name = text;
+  out.reopen = !exit_on_loss;
+  out.wait_at_start = !exit_on_loss;
   if (const auto* s = std::get_if<bridge::SerialEndpoint>(&e)) {
+    if (!posix::is_supported_baud(s->baud)) {  // the port's own message, at once
+      error = posix::open_serial(s->device, s->baud).error();
+      return false;
+    }
     out.open = [d = s->device, b = s->baud](hal::Micros) -> bridge::OpenedStream {
       auto port = posix::open_serial(d, b);
-      if (!port) return {nullptr, port.error(), {}};
+      if (!port) return {nullptr, port.error(), {}, serial_error_is_permanent(d)};
       return {std::move(port).value(), {}, {}};
     };
   } else if (const auto* t = std::get_if<bridge::TcpEndpoint>(&e)) {
@@ -244,9 +260,10 @@ bool make_relay_endpoint(const std::string& text, const fastnav::hal::Clock& clo
                    unsigned{listener.value()->port()});
       std::shared_ptr<posix::TcpListener> l(std::move(listener).value());
       out.listener = true;
+      out.wait_at_start = false;
       out.open = [l](hal::Micros timeout) -> bridge::OpenedStream { return {l->accept(timeout), {}, {}}; };
     } else {
-      out.reopen = true;
+      out.reopen = true;  // as it always did, --exit-on-loss or not
       out.open = [h = t->host, p = t->port](hal::Micros timeout) -> bridge::OpenedStream {
         auto connection = posix::connect_tcp(h, p, timeout);
         if (!connection) return {nullptr, connection.error(), {}};
@@ -261,15 +278,27 @@ bool make_relay_endpoint(const std::string& text, const fastnav::hal::Clock& clo
     }
     std::fprintf(stderr, "fastnav bridge: %s serving pty %s -> %s\n", text.c_str(), p->link.c_str(),
                  pty.value()->slave_path().c_str());
+    out.wait_at_start = false;
     auto held = std::make_shared<std::unique_ptr<posix::PtyEndpoint>>(std::move(pty).value());
-    out.open = [held](hal::Micros) -> bridge::OpenedStream {
-      if (!*held) return {nullptr, "the pty was closed", {}};
-      return {std::move(*held), {}, {}};
+    out.open = [held, text, link = p->link](hal::Micros) -> bridge::OpenedStream {
+      if (*held) return {std::move(*held), {}, {}};
+      auto again = posix::PtyEndpoint::open(link);  // a new pty at the same link
+      if (!again) return {nullptr, again.error(), {}};
+      std::fprintf(stderr, "fastnav bridge: %s serving pty %s -> %s\n", text.c_str(), link.c_str(),
+                   again.value()->slave_path().c_str());
+      return {std::move(again).value(), {}, {}};
     };
   } else {
-    if (auto probe = open_link_bus(e); !probe) {  // the bus's own message, before the relay starts
-      error = probe.error();
-      return false;
+    if (exit_on_loss) {
+      if (auto probe = open_link_bus(e); !probe) {  // the bus's own message, before the relay starts
+        error = probe.error();
+        return false;
+      }
+    } else if (std::holds_alternative<bridge::CanEndpoint>(e)) {
+      if (auto can = posix::socketcan_available(); !can) {  // no AF_CAN: waiting would not help
+        error = "can " + std::get<bridge::CanEndpoint>(e).interface + ": " + can.error();
+        return false;
+      }
     }
     out.open = [e, &clock](hal::Micros) { return open_can_link(e, clock); };
   }
@@ -324,6 +353,7 @@ class HostBridge final : public fastnav::cli::BridgeSession {
     fastnav::cli::BridgeEndpointStatus s;
     s.address = name;
     s.up = e.up;
+    s.state = fastnav::bridge::to_string(e.state);
     s.opens = e.opens;
     s.closes = e.closes;
     s.open_failures = e.open_failures;
@@ -392,8 +422,8 @@ fastnav::cli::OpenedBridge open_bridge(const fastnav::cli::BridgeRequest& r, con
   using namespace fastnav;
   cli::OpenedBridge out;
   bridge::RelayEndpoint a, b;
-  if (!make_relay_endpoint(r.a, clock, a, out.error, out.bad_address)) return out;
-  if (!make_relay_endpoint(r.b, clock, b, out.error, out.bad_address)) return out;
+  if (!make_relay_endpoint(r.a, clock, r.exit_on_loss, a, out.error, out.bad_address)) return out;
+  if (!make_relay_endpoint(r.b, clock, r.exit_on_loss, b, out.error, out.bad_address)) return out;
   std::unique_ptr<bridge::TelemetryPublisher> telemetry;
   if (!r.telemetry.empty()) {
     bridge::TelemetryOutput o;

@@ -60,10 +60,20 @@ catch_discover_tests(bridge_integration_tests TEST_PREFIX "integration: " PROPER
 set(check_bridge ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_bridge.py
     $<TARGET_FILE:fastnav> $<TARGET_FILE:fastnav-robot-sim>)
 add_test(NAME "bridge: probe --drive through tcp <-> udpcan <-> tcp-listen bridges, counters and telemetry" COMMAND ${check_bridge} tunnel)
-add_test(NAME "bridge: bad endpoints exit 2, a missing device or refused connection exits 1" COMMAND ${check_bridge} errors)
+add_test(NAME "bridge: bad endpoints exit 2, a missing device or refused connection exits 1 (--exit-on-loss)" COMMAND ${check_bridge} errors)
 add_test(NAME "bridge: SocketCAN on a kernel without AF_CAN is a clear error" COMMAND ${check_bridge} no-af-can)
 add_test(NAME "bridge: fastnav run publishes its own telemetry (state, goal, pose), read by fastnav telemetry" COMMAND ${check_bridge} run-telemetry)
 add_test(NAME "bridge: fastnav run with a bad --telemetry endpoint exits 2 before connecting" COMMAND ${check_bridge} run-telemetry-errors)
+
+# The bridge and the robot link as services (issue 18): any start order, restarts, signals.
+set(check_services ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_services.py
+    $<TARGET_FILE:fastnav> $<TARGET_FILE:fastnav-robot-sim>)
+add_test(NAME "services: a robot-side bridge started before its robot waits for it, then carries probe --drive" COMMAND ${check_services} bridge-first)
+add_test(NAME "services: the bridge restarted under a running fastnav run, the robot restarted under the bridge" COMMAND ${check_services} restarts)
+add_test(NAME "services: a serial pty that appears after the bridge, disappears and comes back" COMMAND ${check_services} pty)
+add_test(NAME "services: --exit-on-loss exits 1 with the reason; a non-serial file is an error" COMMAND ${check_services} exit-on-loss)
+add_test(NAME "services: SIGHUP/SIGUSR1 print the counters, SIGTERM/SIGINT stop cleanly, waiting or connected" COMMAND ${check_services} signals)
+add_test(NAME "services: probe --connect-timeout waits for a robot that comes up late, and gives up after it" COMMAND ${check_services} connect-timeout)
 
 # On a real kernel: scripts/vm-can-test boots Debian's kernel under qemu with vcan and runs
 # this binary (not run on the host: it needs vcan) and the tunnelled session in the VM.

@@ -4,7 +4,8 @@
 usage: check_bridge.py FASTNAV ROBOT_SIM CASE
   tunnel     robot-sim <-tcp-> bridge 1 <-udpcan (the stand-in for vcan)-> bridge 2 <-tcp-listen->
              fastnav probe --drive; the counters of both bridges and the telemetry of bridge 1
-  errors     bad endpoints exit 2 with the reason; a missing device and a refused connection exit 1
+  errors     bad endpoints exit 2 with the reason; with --exit-on-loss a missing device and a refused
+             connection exit 1 (without it they are waited for: check_services.py)
   no-af-can  can:vcan0 on this kernel: exit 1 and the clear SocketCAN message (skipped if it has AF_CAN)
   run-telemetry
              fastnav run --telemetry udpcan against robot-sim over TCP, read by fastnav telemetry: known
@@ -132,7 +133,7 @@ def errors(fastnav):
         p = subprocess.run([fastnav, "bridge", "--a", bad, "--b", "tcp-listen:127.0.0.1:0"], capture_output=True, text=True, timeout=30)
         if p.returncode != 2 or why not in p.stderr:
             fail(f"--a {bad} must exit 2 naming the reason", p)
-    p = subprocess.run([fastnav, "bridge", "--a", "serial:/dev/fastnav-no-such-tty", "--b", "tcp-listen:127.0.0.1:0"],
+    p = subprocess.run([fastnav, "bridge", "--exit-on-loss", "--a", "serial:/dev/fastnav-no-such-tty", "--b", "tcp-listen:127.0.0.1:0"],
                        capture_output=True, text=True, timeout=30)
     if p.returncode != 1 or "No such file or directory" not in p.stderr:
         fail("a missing serial device must exit 1 with the reason", p)
@@ -140,7 +141,7 @@ def errors(fastnav):
     s.bind(("127.0.0.1", 0))
     port = s.getsockname()[1]
     s.close()
-    p = subprocess.run([fastnav, "bridge", "--a", f"tcp:127.0.0.1:{port}", "--b", "tcp-listen:127.0.0.1:0"],
+    p = subprocess.run([fastnav, "bridge", "--exit-on-loss", "--a", f"tcp:127.0.0.1:{port}", "--b", "tcp-listen:127.0.0.1:0"],
                        capture_output=True, text=True, timeout=30)
     if p.returncode != 1 or "refused" not in p.stderr.lower():
         fail("a refused connection at start must exit 1 with the reason", p)

@@ -108,7 +108,7 @@ int run(int argc, char** argv, const Platform& platform) {
   pr->add_option("--robot", probe.robot, "tcp:HOST:PORT (MobileSim, AMRISim, fastnav-robot-sim: port 8101) or serial:DEVICE[@BAUD]")
       ->required()
       ->option_text("ADDRESS");
-  add_robot_choice(*pr, probe.robot_choice);
+  add_robot_link_options(*pr, probe.robot_choice);
   pr->add_option("--seconds", probe.seconds, "seconds to watch the SIPs (default 3)")
       ->check(number_in(0.1, 3600.0, "a number of seconds from 0.1 to 3600"));
   pr->add_flag("--drive", probe.drive, "then drive 200 mm/s for 2 s, turn 20 deg/s for 2 s, stop, and report the odometry change");
@@ -166,7 +166,7 @@ int run(int argc, char** argv, const Platform& platform) {
   std::string start_text, goal_text;
   auto* ru = app.add_subcommand("run", "the navigation controller on a real link: a Pioneer, MobileSim/AMRISim or fastnav-robot-sim");
   ru->add_option("--robot", run_args.robot, "tcp:HOST:PORT or serial:DEVICE[@BAUD]")->required()->option_text("ADDRESS");
-  add_robot_choice(*ru, run_args.robot_choice);
+  add_robot_link_options(*ru, run_args.robot_choice);
   ru->add_option("--map", run_args.map,
                  "the known map: Moving AI .map, ROS map_server .yaml, PNG/PGM image, ARIA .map")
       ->required()
@@ -304,6 +304,9 @@ int run(int argc, char** argv, const Platform& platform) {
   br->add_option("--seconds", bridge.seconds, "stop after S seconds (default: at SIGINT or SIGTERM)")
       ->check(number_in(0.0, 1e7, "a number of seconds from 0 to 1e7"));
   br->add_flag("--json", bridge.json, "print the counters as JSON, one object per line");
+  br->add_flag("--exit-on-loss", bridge.exit_on_loss,
+               "exit 1 with the reason when an endpoint cannot be opened at start or a serial, pty or CAN endpoint "
+               "is lost (for a supervisor; default: wait for it and reopen it)");
   br->callback([&] { rc = bridge_command(bridge, platform); });
 
   TelemetryArgs telemetry;

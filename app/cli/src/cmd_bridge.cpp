@@ -15,31 +15,53 @@ namespace fastnav::cli {
 namespace {
 
 volatile std::sig_atomic_t g_stop = 0;
+volatile std::sig_atomic_t g_report = 0;
 extern "C" void on_stop_signal(int) { g_stop = 1; }
+extern "C" void on_report_signal(int) { g_report = 1; }
 
-/// SIGINT/SIGTERM end the loop cleanly; SIGPIPE is ignored (a vanished TCP peer is a value).
+/// SIGINT/SIGTERM end the loop cleanly; SIGHUP/SIGUSR1 ask for the counters (the bridge
+/// only: `report_signals`); SIGPIPE is ignored (a vanished TCP peer is a value).
 class StopSignals {
  public:
-  StopSignals() {
+  explicit StopSignals(bool report_signals = false) : report_(report_signals) {
     g_stop = 0;
+    g_report = 0;
     struct sigaction sa {};
     sa.sa_handler = on_stop_signal;
     sigemptyset(&sa.sa_mask);
     sigaction(SIGINT, &sa, &old_int_);
     sigaction(SIGTERM, &sa, &old_term_);
+    if (report_) {
+      struct sigaction report {};
+      report.sa_handler = on_report_signal;
+      sigemptyset(&report.sa_mask);
+      sigaction(SIGHUP, &report, &old_hup_);
+      sigaction(SIGUSR1, &report, &old_usr1_);
+    }
     old_pipe_ = std::signal(SIGPIPE, SIG_IGN);
   }
   ~StopSignals() {
     sigaction(SIGINT, &old_int_, nullptr);
     sigaction(SIGTERM, &old_term_, nullptr);
+    if (report_) {
+      sigaction(SIGHUP, &old_hup_, nullptr);
+      sigaction(SIGUSR1, &old_usr1_, nullptr);
+    }
     std::signal(SIGPIPE, old_pipe_);
   }
   StopSignals(const StopSignals&) = delete;
   StopSignals& operator=(const StopSignals&) = delete;
   bool stopped() const { return g_stop != 0; }
+  /// True once per SIGHUP/SIGUSR1 received.
+  bool report_asked() const {
+    if (g_report == 0) return false;
+    g_report = 0;
+    return true;
+  }
 
  private:
-  struct sigaction old_int_ {}, old_term_ {};
+  bool report_ = false;
+  struct sigaction old_int_ {}, old_term_ {}, old_hup_ {}, old_usr1_ {};
   void (*old_pipe_)(int) = SIG_DFL;
 };
 
@@ -49,6 +71,7 @@ nlohmann::json to_json(const BridgeDirection& d) {
 
 nlohmann::json to_json(const BridgeEndpointStatus& e) {
   nlohmann::json j{{"address", e.address},         {"up", e.up},
+                   {"state", e.state},
                    {"opens", e.opens},             {"closes", e.closes},
                    {"open_failures", e.open_failures}, {"frames_in", e.frames_in},
                    {"frames_out", e.frames_out},   {"messages_in", e.messages_in},
@@ -76,8 +99,9 @@ nlohmann::json to_json(const BridgeStatus& s, double seconds, bool final_report)
 
 void print_text(std::FILE* out, const BridgeStatus& s, double seconds, const char* what) {
   const auto side = [&](const char* name, const BridgeEndpointStatus& e) {
-    std::fprintf(out, "  %s %s: %s, opened %llu, closed %llu", name, e.address.c_str(), e.up ? "up" : "down",
-                 static_cast<unsigned long long>(e.opens), static_cast<unsigned long long>(e.closes));
+    std::fprintf(out, "  %s %s: %s, opened %llu, closed %llu, failed opens %llu", name, e.address.c_str(),
+                 e.state.empty() ? (e.up ? "up" : "down") : e.state.c_str(), static_cast<unsigned long long>(e.opens),
+                 static_cast<unsigned long long>(e.closes), static_cast<unsigned long long>(e.open_failures));
     if (e.frames_in + e.frames_out > 0) {
       std::fprintf(out, "; CAN frames in %llu out %llu, messages in %llu out %llu, dropped %llu, duplicates %llu, "
                         "link errors %llu, error frames %llu",
@@ -115,12 +139,13 @@ int bridge_command(const BridgeArgs& args, const Platform& p) {
     std::fprintf(stderr, "fastnav bridge: not available on this platform\n");
     return 1;
   }
-  StopSignals signals;
+  StopSignals signals(true);
   BridgeRequest request;
   request.a = args.a;
   request.b = args.b;
   request.telemetry = args.telemetry;
   request.telemetry_hz = args.telemetry_hz;
+  request.exit_on_loss = args.exit_on_loss;
   OpenedBridge opened = p.open_bridge(request);
   if (!opened.session) {
     std::fprintf(stderr, "fastnav bridge: %s\n", opened.error.c_str());
@@ -140,8 +165,9 @@ int bridge_command(const BridgeArgs& args, const Platform& p) {
     const hal::Micros now = p.clock->now_us();
     const double elapsed = static_cast<double>(now - start) / 1e6;
     if (!s.running || signals.stopped() || (end >= 0 && now >= end)) break;
-    if (args.interval_s > 0 && now >= next_report) {
-      next_report = now + static_cast<hal::Micros>(args.interval_s * 1e6);
+    const bool asked = signals.report_asked();  // SIGHUP or SIGUSR1: the counters now
+    if (asked || (args.interval_s > 0 && now >= next_report)) {
+      if (!asked) next_report = now + static_cast<hal::Micros>(args.interval_s * 1e6);
       if (args.json) {
         std::printf("%s\n", to_json(s, elapsed, false).dump().c_str());
         std::fflush(stdout);
@@ -149,7 +175,7 @@ int bridge_command(const BridgeArgs& args, const Platform& p) {
         print_text(stderr, s, elapsed, "running");
       }
     }
-    p.sleep(100 * hal::kMicrosPerMilli);
+    p.sleep(50 * hal::kMicrosPerMilli);
   }
   const bool failed = !s.running && !s.failure.empty();
   opened.session->stop();

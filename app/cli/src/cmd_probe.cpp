@@ -14,7 +14,6 @@
 namespace fastnav::cli {
 namespace {
 
-constexpr hal::Micros kConnectTimeout = 10 * hal::kMicrosPerSecond;
 constexpr hal::Micros kCycle = 100 * hal::kMicrosPerMilli;  // the SIP period
 
 struct ProbeReport {
@@ -137,7 +136,7 @@ int probe_command(const ProbeArgs& a, const Platform& p) {
   }
   hal::RobotBase& robot = *opened.base;
   ProbeReport r;
-  const hal::BaseStatus c = robot.connect(kConnectTimeout);
+  const hal::BaseStatus c = robot.connect(static_cast<hal::Micros>(a.robot_choice.connect_timeout_s * 1e6));
   if (c != hal::BaseStatus::ok) {
     r.error = std::string(hal::to_string(c)) + (opened.diagnostics ? ": " + opened.diagnostics() : "");
     if (c == hal::BaseStatus::refused)

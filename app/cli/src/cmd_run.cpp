@@ -16,7 +16,6 @@
 
 namespace fastnav::cli {
 namespace {
-constexpr hal::Micros kConnectTimeout = 10 * hal::kMicrosPerSecond;
 constexpr std::int32_t kMaxSide = 1024;
 
 /// The robot base as the navigator sees it, keeping a copy of the newest state it polled (for
@@ -190,7 +189,7 @@ int run_command(const RunArgs& a, const Platform& platform) {
     std::fprintf(stderr, "fastnav run: %s\n", opened.error.c_str());
     return opened.bad_address ? 2 : 1;
   }
-  const hal::BaseStatus c = opened.base->connect(kConnectTimeout);
+  const hal::BaseStatus c = opened.base->connect(static_cast<hal::Micros>(a.robot_choice.connect_timeout_s * 1e6));
   if (c == hal::BaseStatus::refused) {
     std::fprintf(stderr,
                  "fastnav run: %s refused: %s; pass --robot-params FILE (an ARIA .p file) or --robot-model NAME to say "

@@ -145,6 +145,7 @@ struct BridgeArgs {
   double interval_s = 0.0;   ///< print the counters this often (0: only at exit)
   double seconds = 0.0;      ///< stop after this long (0: at SIGINT/SIGTERM)
   bool json = false;
+  bool exit_on_loss = false; ///< an endpoint lost (or not there at start) ends the bridge
 };
 int bridge_command(const BridgeArgs& args, const Platform& platform);
 

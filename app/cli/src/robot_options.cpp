@@ -15,4 +15,13 @@ void add_robot_choice(CLI::App& command, RobotChoice& choice) {
       ->option_text("FILE");
 }
 
+void add_robot_link_options(CLI::App& command, RobotChoice& choice) {
+  add_robot_choice(command, choice);
+  command
+      .add_option("--connect-timeout", choice.connect_timeout_s,
+                  "keep opening the link and retrying the handshake for up to S seconds before giving up (default 10)")
+      ->option_text("S")
+      ->check(CLI::Range(0.1, 86400.0).description("a number of seconds from 0.1 to 86400"));
+}
+
 }  // namespace fastnav::cli

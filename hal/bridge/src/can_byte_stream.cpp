@@ -115,6 +115,7 @@ void CanByteStream::pump(hal::Micros slice_us) noexcept {
       closed_errno_ = r.sys_errno;
     } else if (r.status == IoStatus::error) {
       ++stats_.bus_errors;
+      if (r.sys_errno == ENETDOWN) network_down_ = true;  // the reader is told once
     }
     break;
   }
@@ -143,6 +144,10 @@ IoResult CanByteStream::read(std::span<std::uint8_t> buffer, hal::Micros timeout
         return IoResult{IoStatus::ok, n, 0};
       }
       if (closed_) return IoResult{IoStatus::closed, 0, closed_errno_};
+      if (network_down_) {
+        network_down_ = false;
+        return IoResult{IoStatus::error, 0, ENETDOWN};
+      }
       const hal::Micros now = clock_.now_us();
       if (!first && now >= deadline) return IoResult{IoStatus::timeout, 0, 0};
       slice = wake_limit(now, deadline);

@@ -1,6 +1,9 @@
 #include "fastnav/bridge/relay.hpp"
 
+#include <algorithm>
+#include <cerrno>
 #include <chrono>
+#include <cstdio>
 #include <system_error>
 #include <vector>
 
@@ -21,6 +24,16 @@ std::string reason(const hal::IoResult& r) {
   return text;
 }
 
+// A network interface that went down (a CAN link: `ip link set down`): the stream is given up
+// and reopened, and opening it waits until the interface is up again.
+bool network_down(const hal::IoResult& r) { return r.status == hal::IoStatus::error && r.sys_errno == ENETDOWN; }
+
+std::string seconds_text(hal::Micros us) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g s", static_cast<double>(us) / 1e6);
+  return text;
+}
+
 void add(LinkStats& sum, const LinkStats& s) {
   sum.frames_in += s.frames_in;
   sum.frames_out += s.frames_out;
@@ -33,6 +46,15 @@ void add(LinkStats& sum, const LinkStats& s) {
 }
 
 }  // namespace
+
+const char* to_string(EndpointState s) noexcept {
+  switch (s) {
+    case EndpointState::waiting: return "waiting";
+    case EndpointState::up: return "up";
+    case EndpointState::listening: return "listening";
+  }
+  return "unknown";
+}
 
 struct Relay::Slot {
   explicit Slot(RelayEndpoint e) : endpoint(std::move(e)) {}
@@ -47,12 +69,19 @@ struct Relay::Slot {
   LinkStats closed_sum{};
   EndpointCounters counters{};
   hal::Micros next_open_us = 0;
-  std::string last_logged_error;
+  hal::Micros backoff_us = 0;       ///< the wait after the next failed attempt
+  std::string last_logged_error;    ///< the waiting reason last logged (each change once)
 };
 
 Relay::Relay(RelayEndpoint a, RelayEndpoint b, RelayOptions options)
     : options_(std::move(options)), a_(std::make_unique<Slot>(std::move(a))), b_(std::make_unique<Slot>(std::move(b))) {
   if (options_.chunk == 0) options_.chunk = 1024;
+  if (options_.reopen_interval_us <= 0) options_.reopen_interval_us = 1;
+  options_.reopen_max_interval_us = std::max(options_.reopen_max_interval_us, options_.reopen_interval_us);
+  for (Slot* s : {a_.get(), b_.get()}) {
+    s->backoff_us = options_.reopen_interval_us;
+    s->counters.state = s->endpoint.listener ? EndpointState::listening : EndpointState::waiting;
+  }
 }
 
 Relay::~Relay() { stop(); }
@@ -78,7 +107,7 @@ void Relay::fail(const std::string& why) {
 bool Relay::start(hal::Micros open_timeout_us) {
   if (running_.load()) return true;
   for (Slot* s : {a_.get(), b_.get()}) {
-    if (s->endpoint.listener) continue;
+    if (s->endpoint.listener || s->endpoint.wait_at_start) continue;
     OpenedStream o = s->endpoint.open(open_timeout_us);
     if (!o.stream) {
       std::lock_guard lock(mutex_);
@@ -89,9 +118,11 @@ bool Relay::start(hal::Micros open_timeout_us) {
     s->stream = std::move(o.stream);
     s->stats = std::move(o.stats);
     s->counters.up = true;
+    s->counters.state = EndpointState::up;
     ++s->counters.opens;
   }
   stop_.store(false);
+  failed_.store(false);
   running_.store(true);
   ab_ = std::thread([this] { pump(*a_, *b_, a_to_b_, true); });
   ba_ = std::thread([this] { pump(*b_, *a_, b_to_a_, false); });
@@ -108,6 +139,7 @@ void Relay::stop() {
     s->stats = nullptr;
     s->stream.reset();
     s->counters.up = false;
+    s->counters.state = s->endpoint.listener ? EndpointState::listening : EndpointState::waiting;
   }
   running_.store(false);
 }
@@ -120,20 +152,23 @@ void Relay::close_slot(Slot& slot, const std::shared_ptr<hal::ByteStream>& strea
     slot.stats = nullptr;
     slot.stream.reset();
     slot.counters.up = false;
+    slot.counters.state = slot.endpoint.listener ? EndpointState::listening : EndpointState::waiting;
     ++slot.counters.closes;
     slot.counters.last_error = why;
-    slot.next_open_us = steady_us();  // reconnect at once the first time, then paced
+    slot.next_open_us = steady_us();  // the first attempt at once, then the back-off
+    slot.backoff_us = options_.reopen_interval_us;
+    slot.last_logged_error.clear();
   }
   if (!slot.endpoint.reopen && !slot.endpoint.listener) {
     fail(slot.endpoint.name + ": " + why);
     return;
   }
-  log(slot.endpoint.name + ": " + why + (slot.endpoint.listener ? "; waiting for the next client" : "; reconnecting"));
+  log(slot.endpoint.name + ": lost: " + why + (slot.endpoint.listener ? "; waiting for the next client" : "; reopening"));
 }
 
 bool Relay::reopen(Slot& slot, hal::Micros timeout_us) {
   const RelayEndpoint& e = slot.endpoint;
-  if (!e.reopen && !e.listener) {  // gone for good (the relay has failed); pace the loop
+  if (!e.reopen && !e.listener && !e.wait_at_start) {  // gone for good (the relay has failed); pace the loop
     sleep_for_us(options_.read_timeout_us);
     return false;
   }
@@ -149,36 +184,52 @@ bool Relay::reopen(Slot& slot, hal::Micros timeout_us) {
   }
   OpenedStream o = e.open(e.listener ? options_.read_timeout_us : timeout_us);
   if (o.stream) {
+    bool again = false;
     {
       std::lock_guard lock(slot.mutex);
       slot.stream = std::move(o.stream);
       slot.stats = std::move(o.stats);
       slot.counters.up = true;
+      slot.counters.state = EndpointState::up;
+      again = slot.counters.opens > 0;
       ++slot.counters.opens;
+      slot.backoff_us = options_.reopen_interval_us;
       slot.last_logged_error.clear();
     }
-    log(e.name + (e.listener ? ": client connected" : ": connected"));
+    log(e.name + (e.listener ? ": client connected" : again ? ": up again" : ": up"));
     return true;
   }
   if (e.listener && o.error.empty()) return false;  // no client within the time-out: not an error
+  if (o.permanent) {
+    {
+      std::lock_guard lock(slot.mutex);
+      ++slot.counters.open_failures;
+      slot.counters.last_error = o.error;
+    }
+    fail(e.name + ": " + o.error);
+    return false;
+  }
   bool new_error = false;
   {
     std::lock_guard lock(slot.mutex);
     ++slot.counters.open_failures;
     slot.counters.last_error = o.error;
-    slot.next_open_us = steady_us() + options_.reopen_interval_us;
+    slot.next_open_us = steady_us() + slot.backoff_us;
+    slot.backoff_us = std::min(2 * slot.backoff_us, options_.reopen_max_interval_us);
     new_error = o.error != slot.last_logged_error;
     slot.last_logged_error = o.error;
   }
-  if (new_error) log(e.name + ": " + o.error + "; retrying every " +
-                     std::to_string(options_.reopen_interval_us / hal::kMicrosPerMilli) + " ms");
+  if (new_error) {
+    log(e.name + ": waiting: " + o.error + " (retrying after " + seconds_text(options_.reopen_interval_us) +
+        ", doubling up to " + seconds_text(options_.reopen_max_interval_us) + ")");
+  }
   if (e.listener) sleep_for_us(options_.reopen_interval_us);
   return false;
 }
 
 void Relay::pump(Slot& from, Slot& to, DirectionCounters& counters, bool from_a) {
   std::vector<std::uint8_t> buffer(options_.chunk);
-  const hal::Micros reopen_timeout = 10 * options_.read_timeout_us;
+  const hal::Micros reopen_timeout = options_.open_timeout_us;
   while (!stop_.load() && !failed_.load()) {
     const std::shared_ptr<hal::ByteStream> source = from.get();
     if (!source) {
@@ -199,10 +250,10 @@ void Relay::pump(Slot& from, Slot& to, DirectionCounters& counters, bool from_a)
         counters.drops += r.bytes - std::min(w.bytes, r.bytes);
         if (sink && w.status == hal::IoStatus::error) ++counters.errors;
       }
-      if (sink && w.status == hal::IoStatus::closed) close_slot(to, sink, reason(w) + " while writing");
+      if (sink && (w.status == hal::IoStatus::closed || network_down(w))) close_slot(to, sink, reason(w) + " while writing");
       continue;
     }
-    if (r.status == hal::IoStatus::closed) {
+    if (r.status == hal::IoStatus::closed || network_down(r)) {
       close_slot(from, source, reason(r));
     } else if (r.status == hal::IoStatus::error) {
       {

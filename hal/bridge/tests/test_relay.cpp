@@ -5,6 +5,8 @@
 
 #include <atomic>
 #include <chrono>
+#include <functional>
+#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -159,7 +161,7 @@ TEST_CASE("relay: an endpoint that may reconnect comes back, bytes for it meanwh
   CHECK(relay.running());
   std::lock_guard lock(m);
   bool said = false;
-  for (const auto& l : lines) said = said || l.find("tcp:robot:8101: closed") != std::string::npos;
+  for (const auto& l : lines) said = said || l.find("tcp:robot:8101: lost: closed") != std::string::npos;
   CHECK(said);
 }
 
@@ -181,4 +183,172 @@ TEST_CASE("relay: an endpoint that cannot be opened fails start() with its name 
   bridge::Relay relay(once("tcp:127.0.0.1:1", {}, true), once("far", {}, false));
   CHECK_FALSE(relay.start(hal::kMicrosPerSecond));
   CHECK(relay.failure() == "tcp:127.0.0.1:1: no more streams");
+}
+
+// --- Endpoints that wait for their peer (issue 18) -----------------------------------------
+
+namespace {
+
+/// An endpoint that fails `failures` times (same reason), then hands out its streams; the
+/// time of every attempt is kept.
+struct LateEndpoint {
+  std::shared_ptr<std::vector<std::unique_ptr<hal::ByteStream>>> pool = std::make_shared<std::vector<std::unique_ptr<hal::ByteStream>>>();
+  std::shared_ptr<std::vector<std::chrono::steady_clock::time_point>> attempts =
+      std::make_shared<std::vector<std::chrono::steady_clock::time_point>>();
+  std::shared_ptr<std::mutex> mutex = std::make_shared<std::mutex>();
+  std::shared_ptr<int> failures = std::make_shared<int>(0);
+  bool permanent = false;
+
+  bridge::RelayEndpoint endpoint(std::string name) const {
+    bridge::RelayEndpoint e;
+    e.name = std::move(name);
+    e.reopen = true;
+    e.wait_at_start = true;
+    e.open = [pool = pool, attempts = attempts, mutex = mutex, failures = failures,
+              permanent = permanent](hal::Micros) -> bridge::OpenedStream {
+      std::lock_guard lock(*mutex);
+      attempts->push_back(std::chrono::steady_clock::now());
+      if (*failures > 0 || pool->empty()) {
+        --*failures;
+        return {nullptr, "tcp 127.0.0.1:9: Connection refused", {}, permanent};
+      }
+      auto s = std::move(pool->front());
+      pool->erase(pool->begin());
+      return {std::move(s), {}, {}};
+    };
+    return e;
+  }
+  std::size_t attempt_count() const {
+    std::lock_guard lock(*mutex);
+    return attempts->size();
+  }
+};
+
+struct Lines {
+  std::mutex m;
+  std::vector<std::string> lines;
+  std::function<void(const std::string&)> sink() {
+    return [this](const std::string& l) {
+      std::lock_guard lock(m);
+      lines.push_back(l);
+    };
+  }
+  std::size_t count(const std::string& words) {
+    std::lock_guard lock(m);
+    std::size_t n = 0;
+    for (const auto& l : lines) if (l.find(words) != std::string::npos) ++n;
+    return n;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("relay: an endpoint whose peer is not up yet is waited for with a bounded back-off, said once") {
+  test::MemoryPipe p, q;
+  auto user = p.end(0), far = q.end(0);
+  LateEndpoint late;
+  *late.failures = 6;
+  late.pool->push_back(p.end(1));
+  std::vector<std::unique_ptr<hal::ByteStream>> b;
+  b.push_back(q.end(1));
+  Lines log;
+  bridge::RelayOptions o;
+  o.reopen_interval_us = 20 * hal::kMicrosPerMilli;
+  o.reopen_max_interval_us = 80 * hal::kMicrosPerMilli;
+  o.log = log.sink();
+  bridge::Relay relay(late.endpoint("tcp:robot:8101"), once("far", std::move(b), false), o);
+  REQUIRE(relay.start(hal::kMicrosPerSecond));  // does not wait for the peer
+  CHECK(relay.running());
+  REQUIRE(eventually(5, [&] { return relay.counters().a.up; }));
+  const bridge::RelayCounters c = relay.counters();
+  CHECK(c.a.open_failures == 6);
+  CHECK(c.a.opens == 1);
+  CHECK(c.a.state == bridge::EndpointState::up);
+  CHECK(log.count("tcp:robot:8101: waiting: tcp 127.0.0.1:9: Connection refused") == 1);  // not every retry
+  CHECK(log.count("tcp:robot:8101: up") == 1);
+  // The gaps: 20, 40, 80, 80, 80, 80 ms (doubling, bounded).
+  {
+    std::lock_guard lock(*late.mutex);
+    REQUIRE(late.attempts->size() == 7);
+    const double expected[] = {20, 40, 80, 80, 80, 80};
+    for (std::size_t i = 1; i < late.attempts->size(); ++i) {
+      const double ms = std::chrono::duration<double, std::milli>((*late.attempts)[i] - (*late.attempts)[i - 1]).count();
+      INFO("gap " << i << ": " << ms << " ms");
+      CHECK(ms >= expected[i - 1] - 1);
+      CHECK(ms <= expected[i - 1] + 60);
+    }
+  }
+  const Bytes hello = {7, 8, 9};
+  REQUIRE(far->write(hello, 0).ok());
+  CHECK(read_n(*user, 3, 5) == hello);
+  relay.stop();
+}
+
+TEST_CASE("relay: stop() returns promptly while an endpoint is still waiting for its peer") {
+  LateEndpoint late;
+  *late.failures = 1 << 30;
+  test::MemoryPipe q;
+  auto far = q.end(0);
+  std::vector<std::unique_ptr<hal::ByteStream>> b;
+  b.push_back(q.end(1));
+  bridge::Relay relay(late.endpoint("serial:/dev/ttyUSB0"), once("far", std::move(b), false));
+  REQUIRE(relay.start(hal::kMicrosPerSecond));
+  REQUIRE(eventually(5, [&] { return late.attempt_count() >= 2; }));
+  CHECK(relay.counters().a.state == bridge::EndpointState::waiting);
+  REQUIRE(far->write(Bytes{1, 2, 3}, 0).ok());  // nobody to take them: dropped, counted
+  REQUIRE(eventually(5, [&] { return relay.counters().b_to_a.drops == 3; }));
+  const auto t0 = std::chrono::steady_clock::now();
+  relay.stop();
+  CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::milliseconds(700));
+  CHECK(relay.failure().empty());
+}
+
+TEST_CASE("relay: a permanent open error ends the relay with the endpoint's name and reason") {
+  LateEndpoint late;
+  *late.failures = 1;
+  late.permanent = true;
+  test::MemoryPipe q;
+  auto far = q.end(0);
+  std::vector<std::unique_ptr<hal::ByteStream>> b;
+  b.push_back(q.end(1));
+  bridge::Relay relay(late.endpoint("serial:/etc/passwd"), once("far", std::move(b), false));
+  REQUIRE(relay.start(hal::kMicrosPerSecond));
+  REQUIRE(eventually(5, [&] { return !relay.running(); }));
+  CHECK(relay.failure() == "serial:/etc/passwd: tcp 127.0.0.1:9: Connection refused");
+  relay.stop();
+}
+
+TEST_CASE("relay: a serial-like endpoint that vanishes is reopened when it is back; nothing old is replayed") {
+  test::MemoryPipe p1, p2, q;
+  auto user1 = p1.end(0), user2 = p2.end(0), far = q.end(0);
+  LateEndpoint dev;
+  dev.pool->push_back(p1.end(1));
+  dev.pool->push_back(p2.end(1));
+  std::vector<std::unique_ptr<hal::ByteStream>> b;
+  b.push_back(q.end(1));
+  Lines log;
+  bridge::RelayOptions o;
+  o.reopen_interval_us = 20 * hal::kMicrosPerMilli;
+  o.log = log.sink();
+  bridge::Relay relay(dev.endpoint("serial:/dev/ttyUSB0"), once("far", std::move(b), false), o);
+  REQUIRE(relay.start(hal::kMicrosPerSecond));
+  REQUIRE(eventually(5, [&] { return relay.counters().a.up; }));
+  REQUIRE(far->write(Bytes{1, 2, 3}, 0).ok());
+  CHECK(read_n(*user1, 3, 5) == Bytes{1, 2, 3});
+  {
+    std::lock_guard lock(*dev.mutex);
+    *dev.failures = 3;  // the device is away for three attempts
+  }
+  user1->close();
+  REQUIRE(eventually(5, [&] { return relay.counters().a.opens == 2; }));
+  REQUIRE(far->write(Bytes{4, 5}, 0).ok());
+  CHECK(read_n(*user2, 3, 1) == Bytes{4, 5});  // only the new bytes, once
+  const bridge::RelayCounters c = relay.counters();
+  CHECK(c.a.closes == 1);
+  CHECK(c.a.open_failures == 3);
+  CHECK(relay.running());
+  CHECK(log.count("serial:/dev/ttyUSB0: lost: closed") == 1);
+  CHECK(log.count("serial:/dev/ttyUSB0: waiting:") == 1);
+  CHECK(log.count("serial:/dev/ttyUSB0: up again") == 1);
+  relay.stop();
 }

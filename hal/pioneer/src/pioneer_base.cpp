@@ -1,5 +1,6 @@
 #include "fastnav/pioneer/pioneer_base.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <utility>
 
@@ -20,21 +21,40 @@ PioneerBase::~PioneerBase() { disconnect(); }
 
 hal::BaseStatus PioneerBase::connect(hal::Micros timeout_us) {
   if (thread_.joinable()) return hal::BaseStatus::ok;
-  OpenedLink opened = opener_();
+  // The link and the handshake are retried until the time-out: a robot, a bridge or a serial
+  // adapter that comes up after the controller is waited for. A robot of an unknown model is
+  // refused at once (retrying cannot change what it is).
+  const hal::Micros deadline = clock_.now_us() + std::max<hal::Micros>(timeout_us, 0);
+  hal::BaseStatus last = hal::BaseStatus::io_error;
+  for (bool first = true;; first = false) {
+    if (!first) {
+      const hal::Micros left = deadline - clock_.now_us();
+      if (left <= 0) return last;
+      std::this_thread::sleep_for(std::chrono::microseconds(std::min(left, config_.connect_retry_interval_us)));
+    }
+    OpenedLink opened = opener_();
+    std::lock_guard lock(mutex_);
+    if (!opened.stream) {
+      health_.last_error = opened.error;
+      last = hal::BaseStatus::io_error;
+      continue;
+    }
+    auto session = std::make_unique<PioneerSession>(*opened.stream, clock_, config_.session);
+    const hal::BaseStatus s = session->open(std::max<hal::Micros>(deadline - clock_.now_us(), 0));
+    if (s == hal::BaseStatus::refused) {
+      health_.last_error = std::string(session->fault_reason());
+      return s;
+    }
+    if (s != hal::BaseStatus::ok) {
+      health_.last_error = std::string("handshake: ") + hal::to_string(s);
+      last = s;
+      continue;
+    }
+    link_ = std::move(opened.stream);
+    session_ = std::move(session);
+    break;
+  }
   std::lock_guard lock(mutex_);
-  if (!opened.stream) {
-    health_.last_error = opened.error;
-    return hal::BaseStatus::io_error;
-  }
-  auto session = std::make_unique<PioneerSession>(*opened.stream, clock_, config_.session);
-  const hal::BaseStatus s = session->open(timeout_us);
-  if (s != hal::BaseStatus::ok) {
-    health_.last_error = s == hal::BaseStatus::refused ? std::string(session->fault_reason())
-                                                       : std::string("handshake: ") + hal::to_string(s);
-    return s;
-  }
-  link_ = std::move(opened.stream);
-  session_ = std::move(session);
   identity_ = session_->identity();
   state_ = session_->state();
   returned_sequence_ = 0;

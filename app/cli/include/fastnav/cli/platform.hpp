@@ -25,6 +25,9 @@ namespace fastnav::cli {
 struct RobotChoice {
   std::string model;        ///< "p2dx", ...; empty: what the robot reports
   std::string params_file;  ///< an ARIA `.p` file; empty: none
+  /// How long connect() keeps opening the link and retrying the handshake before it gives up
+  /// (`--connect-timeout S`): a robot, bridge or serial adapter that comes up late is waited for.
+  double connect_timeout_s = 10.0;
 };
 
 /// What the link learned of the robot's model, for `fastnav probe` (all after connect()).
@@ -72,6 +75,7 @@ struct BridgeDirection {
 struct BridgeEndpointStatus {
   std::string address;
   bool up = false;
+  std::string state;  ///< "up", "waiting" (retrying to open it) or "listening" (no client yet)
   std::uint64_t opens = 0, closes = 0, open_failures = 0;
   std::uint64_t frames_in = 0, frames_out = 0, messages_in = 0, messages_out = 0;
   std::uint64_t dropped_messages = 0, duplicates = 0, link_errors = 0, error_frames = 0;
@@ -96,6 +100,10 @@ struct BridgeRequest {
   std::string a, b;       ///< link endpoints (see `fastnav bridge --help`)
   std::string telemetry;  ///< empty: no telemetry
   double telemetry_hz = 10.0;
+  /// Today's supervisor behaviour: an endpoint that cannot be opened at start, or a serial,
+  /// pty or CAN endpoint that is lost, ends the bridge (exit 1 with the reason). Without it
+  /// every endpoint waits for its peer and is reopened when it is back.
+  bool exit_on_loss = false;
 };
 struct OpenedBridge {
   std::unique_ptr<BridgeSession> session;  ///< null on error

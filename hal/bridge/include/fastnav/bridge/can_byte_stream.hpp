@@ -88,6 +88,7 @@ class CanByteStream final : public hal::ByteStream {
   std::size_t head_ = 0, used_ = 0;
   bool closed_ = false;
   int closed_errno_ = 0;
+  bool network_down_ = false;  ///< the bus said ENETDOWN: the next read() returns it (once)
   CanStreamStats stats_{};
 };
 

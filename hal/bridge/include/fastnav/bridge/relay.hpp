@@ -6,10 +6,15 @@
 // source and writes to the other side, so one stream is read by one thread and written by the
 // other, as every hal::ByteStream allows.
 //
-// A vanished endpoint: if it may be reopened (TCP connect: reconnect; TCP listen: the next
-// client), its reading thread reopens it every reopen_interval_us while the other side stays
-// up, and bytes meant for it meanwhile are dropped and counted; otherwise (serial, pty, CAN)
-// the relay stops with failure() naming the endpoint and the reason.
+// A vanished endpoint (it read or wrote `closed`, or its network is down, ENETDOWN): if it may
+// be reopened (`reopen`; a listener takes the next client), its reading thread reopens it with
+// a bounded back-off (at once, then after reopen_interval_us, doubling up to
+// reopen_max_interval_us) while the other side stays up; bytes meant for it meanwhile are
+// dropped and counted, never kept for the next stream (so nothing is reordered or repeated
+// across a reconnect). Otherwise the relay stops with failure() naming the endpoint and the
+// reason. An endpoint that `wait_at_start` is not opened by start(): its thread opens it the
+// same way, so the relay runs before its peers are up. Each state change (waiting, up, lost)
+// is logged once, not every retry; an error that is `permanent` ends the relay.
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -38,14 +43,21 @@ struct OpenedStream {
   std::unique_ptr<hal::ByteStream> stream;  ///< null: not opened (see error)
   std::string error;                        ///< why not; empty for "no client yet"
   std::function<LinkStats()> stats;         ///< optional; valid while `stream` lives
+  bool permanent = false;                   ///< retrying cannot help (a bad baud, no AF_CAN): the relay fails
 };
+
+/// Where an endpoint is: opened (up), not (yet or again) opened and retrying (waiting), or a
+/// listener without a client (listening).
+enum class EndpointState { waiting, up, listening };
+const char* to_string(EndpointState s) noexcept;
 
 struct RelayEndpoint {
   std::string name;  ///< the address as given, for messages
   /// Opens (again), waiting at most `timeout_us` (a listener: for a client).
   std::function<OpenedStream(hal::Micros timeout_us)> open;
-  bool reopen = false;    ///< after it closes: open again (TCP), else the relay fails
+  bool reopen = false;    ///< after it closes: open again, else the relay fails
   bool listener = false;  ///< it waits for a client: not opened at start(), no client is no error
+  bool wait_at_start = false;  ///< not opened by start(): its thread opens it, retrying until it can
 };
 
 struct DirectionCounters {
@@ -57,6 +69,7 @@ struct DirectionCounters {
 
 struct EndpointCounters {
   bool up = false;
+  EndpointState state = EndpointState::waiting;
   std::uint64_t opens = 0, closes = 0, open_failures = 0;
   LinkStats link{};  ///< summed over every stream it had
   std::string last_error;
@@ -70,7 +83,12 @@ struct RelayCounters {
 struct RelayOptions {
   hal::Micros read_timeout_us = 100 * hal::kMicrosPerMilli;
   hal::Micros write_timeout_us = 1000 * hal::kMicrosPerMilli;
-  hal::Micros reopen_interval_us = 500 * hal::kMicrosPerMilli;
+  /// The back-off between open attempts: the first at once, then this, doubling each failure
+  /// up to reopen_max_interval_us; a successful open starts it over.
+  hal::Micros reopen_interval_us = 250 * hal::kMicrosPerMilli;
+  hal::Micros reopen_max_interval_us = 2 * hal::kMicrosPerSecond;
+  /// How long one connect attempt may take (a TCP peer that does not answer).
+  hal::Micros open_timeout_us = 1 * hal::kMicrosPerSecond;
   std::size_t chunk = 1024;
   /// Sees every chunk read, before it is written (from A when from_a), from the relay's
   /// threads: keep it short and thread-safe.
@@ -86,10 +104,12 @@ class Relay {
   Relay(const Relay&) = delete;
   Relay& operator=(const Relay&) = delete;
 
-  /// Opens the endpoints that are not listeners (each at most `open_timeout_us`), then starts
-  /// the two threads. false, with failure(), if one cannot be opened.
+  /// Opens the endpoints that are neither listeners nor wait_at_start (each at most
+  /// `open_timeout_us`), then starts the two threads. false, with failure(), if one cannot be
+  /// opened.
   bool start(hal::Micros open_timeout_us);
-  /// Stops both threads and closes the endpoints. Returns within about a read time-out.
+  /// Stops both threads and closes the endpoints, in any state (waiting, up). Returns within
+  /// about a read time-out or an open attempt's time-out.
   void stop();
   /// False after stop() or after an endpoint that may not be reopened went away.
   bool running() const noexcept { return running_.load() && !failed_.load(); }

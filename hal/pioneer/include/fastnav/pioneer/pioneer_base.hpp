@@ -32,6 +32,8 @@ struct BaseConfig {
   std::string params_file_text;      ///< an ARIA parameter file's text, or empty
   hal::Micros reconnect_interval_us = 500 * hal::kMicrosPerMilli;
   hal::Micros reconnect_timeout_us = 5 * hal::kMicrosPerSecond;  ///< per reconnect attempt
+  /// connect(): the pause between attempts while the link cannot be opened or does not answer.
+  hal::Micros connect_retry_interval_us = 250 * hal::kMicrosPerMilli;
 };
 
 struct BaseHealth {
