@@ -28,6 +28,7 @@ import socket
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -67,13 +68,16 @@ def stop(proc, sig=signal.SIGTERM, within=5.0):
     """Sends `sig`, expects exit 0 within `within` s; returns (stdout, all of stderr)."""
     t0 = time.monotonic()
     proc.proc.send_signal(sig)
+    follow(proc)
     try:
-        out, err = proc.proc.communicate(timeout=15)
+        out = proc.proc.stdout.read()
+        proc.proc.wait(timeout=15)
     except subprocess.TimeoutExpired:
         proc.proc.kill()
         fail(f"{proc.proc.args[:2]} did not stop on {sig.name}")
     took = time.monotonic() - t0
-    err = "".join(proc.lines) + err
+    proc.reader.join(timeout=5)
+    err = "".join(proc.lines)
     if proc.proc.returncode != 0 or took > within:
         fail(f"{proc.proc.args[:4]} must exit 0 within {within} s of {sig.name}: exit {proc.proc.returncode} "
              f"after {took:.1f} s\nstdout {out[-1500:]}\nstderr {err[-2500:]}")
@@ -96,16 +100,29 @@ def bridges(fastnav, robot_port, u1, u2):
     return b1_argv, b1, b2, f"tcp:127.0.0.1:{port}"
 
 
+def follow(proc):
+    """Reads proc's stderr into proc.lines from a thread (once per program)."""
+    if getattr(proc, "reader", None) is None:
+        def read():
+            for line in proc.proc.stderr:
+                proc.lines.append(line)
+        proc.reader = threading.Thread(target=read, daemon=True)
+        proc.reader.start()
+
+
 def wait_line(proc, words, seconds):
-    """Reads proc's stderr until a line holds `words` (kept in proc.lines)."""
+    """The next line of proc's stderr (after the last one this found) that holds `words`."""
+    follow(proc)
     deadline = time.monotonic() + seconds
+    at = getattr(proc, "seen", 0)
     while time.monotonic() < deadline:
-        line = proc.proc.stderr.readline()
-        if not line:
-            break
-        proc.lines.append(line)
-        if words in line:
-            return line
+        while at < len(proc.lines):
+            line = proc.lines[at]
+            at += 1
+            if words in line:
+                proc.seen = at
+                return line
+        time.sleep(0.02)
     fail(f"{proc.proc.args[:4]} did not say {words!r} within {seconds} s: {proc.lines[-10:]}")
 
 
