@@ -23,6 +23,12 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(FastnavWarnings)
 include(FastnavSanitizers)
+# A sanitizer build does not build and run the libFuzzer targets again: they are clang
+# binaries with ASan + UBSan whatever the build type, built and run by the Release suite.
+# It replays the same corpora through the standalone driver instead, under its own sanitizers.
+if(CMAKE_BUILD_TYPE MATCHES "[Ss]an$")
+  set(FASTNAV_CLANGXX_LIBFUZZER OFF CACHE INTERNAL "clang++ links -fsanitize=fuzzer")
+endif()
 if(FASTNAV_CPU)
   include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/cpu/${FASTNAV_CPU}.cmake)
 endif()
