@@ -327,7 +327,7 @@ TEST_CASE("vcan: a Pioneer session tunnelled over vcan0: fastnav-robot-sim, fast
   CHECK(j["name"] == "fastnav-robot-sim");
   CHECK(j["sip_hz"].get<double>() >= 8.0);
   CHECK(j["sip_hz"].get<double>() <= 12.0);
-  CHECK(j["sonars"].size() == 8);
+  CHECK(j["sonars"].size() == 16);  // the p2dx front and rear rings (pioneer/ROBOT-PARAMS.md)
   CHECK(j["drive_dx_mm"].get<double>() >= 300.0);
   CHECK(j["drive_dx_mm"].get<double>() <= 470.0);
   CHECK(j["drive_dtheta_deg"].get<double>() >= 32.0);
@@ -363,6 +363,63 @@ TEST_CASE("vcan: a Pioneer session tunnelled over vcan0: fastnav-robot-sim, fast
               j["sip_hz"].get<double>(), j["drive_dx_mm"].get<double>(), j["drive_dtheta_deg"].get<double>());
   std::printf("VM-METRIC bridge counters: %s\n", last.c_str());
   CHECK(sim.stop() == 0);
+}
+
+namespace {
+
+/// probe --drive over a CAN link; its JSON.
+nlohmann::json probe_drive(const std::string& fastnav, const std::string& robot, const std::string& log) {
+  Child probe({fastnav, "probe", "--robot", robot, "--seconds", "1", "--drive", "--json"}, log);
+  const bool done = log_says(log + ".out", "}", 90);
+  INFO("probe stderr: " << probe.err());
+  REQUIRE(done);
+  CHECK(probe.stop() == 0);
+  return nlohmann::json::parse(probe.out());
+}
+
+}  // namespace
+
+TEST_CASE("vcan: the bridge waits for its CAN interface, and uses it again after it goes down and up or is re-created") {
+  const std::string fastnav = need_env("FASTNAV_BIN"), robot_sim = need_env("FASTNAV_ROBOT_SIM_BIN");
+  REQUIRE(std::system("ip link add dev vcan5 type vcan") == 0);  // there, but down
+  Child sim({robot_sim, "--tcp", "127.0.0.1:8102"}, "/tmp/robot-sim-5");
+  REQUIRE(log_says("/tmp/robot-sim-5.out", "listening on tcp", 20));
+  Child bridge({fastnav, "bridge", "--a", "tcp:127.0.0.1:8102", "--b", "can:vcan5:0x601:0x600", "--json"}, "/tmp/bridge-5");
+  INFO("bridge stderr: " << bridge.err());
+  CHECK(log_says("/tmp/bridge-5.err", "can:vcan5:0x601:0x600: waiting: can vcan5: interface is down", 20));
+  REQUIRE(std::system("ip link set up vcan5") == 0);
+  REQUIRE(log_says("/tmp/bridge-5.err", "can:vcan5:0x601:0x600: up", 20));
+  const nlohmann::json first = probe_drive(fastnav, "can:vcan5", "/tmp/probe-5a");
+  CHECK(first["connected"] == true);
+  CHECK(first["drive_dx_mm"].get<double>() >= 300.0);
+
+  REQUIRE(std::system("ip link set down vcan5") == 0);  // taken down under the bridge
+  CHECK(log_says("/tmp/bridge-5.err", "can:vcan5:0x601:0x600: lost:", 20));
+  REQUIRE(std::system("ip link set up vcan5") == 0);
+  REQUIRE(log_says("/tmp/bridge-5.err", "can:vcan5:0x601:0x600: up again", 20));
+  const nlohmann::json second = probe_drive(fastnav, "can:vcan5", "/tmp/probe-5b");
+  CHECK(second["connected"] == true);
+  CHECK(second["drive_dx_mm"].get<double>() >= 300.0);
+
+  REQUIRE(std::system("ip link delete vcan5") == 0);  // gone, then made again
+  CHECK(log_says("/tmp/bridge-5.err", "no such network interface", 20));
+  REQUIRE(std::system("ip link add dev vcan5 type vcan && ip link set up vcan5") == 0);
+  const nlohmann::json third = probe_drive(fastnav, "can:vcan5", "/tmp/probe-5c");
+  CHECK(third["connected"] == true);
+
+  CHECK(bridge.stop() == 0);
+  std::string line, last;
+  std::istringstream out(bridge.out());
+  while (std::getline(out, line))
+    if (!line.empty()) last = line;
+  INFO("bridge stdout: " << bridge.out());
+  const nlohmann::json c = nlohmann::json::parse(last);
+  CHECK(c["b"]["opens"].get<std::uint64_t>() == 3);
+  CHECK(c["b"]["closes"].get<std::uint64_t>() == 2);
+  CHECK(c["b"]["open_failures"].get<std::uint64_t>() >= 2);
+  std::printf("VM-METRIC bridge across vcan5 down/up and delete/add: %s\n", last.c_str());
+  CHECK(sim.stop() == 0);
+  (void)std::system("ip link delete vcan5");
 }
 
 TEST_CASE("vcan: SocketCAN open errors on a kernel that has it") {
