@@ -114,7 +114,7 @@ def main():
         s.bind(("127.0.0.1", 0))
         port = s.getsockname()[1]
         s.close()
-        p = probe(fastnav, f"tcp:127.0.0.1:{port}", "--json")
+        p = probe(fastnav, f"tcp:127.0.0.1:{port}", "--json", "--connect-timeout", "1")  # retried for 1 s, not the default 10
         if p.returncode != 1 or "refused" not in (p.stdout + p.stderr).lower():
             fail("a refused connection must exit 1 and say so", p)
     elif case == "bad-address":
@@ -123,7 +123,7 @@ def main():
             if p.returncode != 2 or "robot address" not in p.stderr:
                 fail(f"a malformed address {bad!r} must exit 2 with a message", p)
     elif case == "missing-device":
-        p = probe(fastnav, "serial:/dev/fastnav-no-such-port")
+        p = probe(fastnav, "serial:/dev/fastnav-no-such-port", "--connect-timeout", "1")
         if p.returncode != 1 or "No such file or directory" not in (p.stdout + p.stderr):
             fail("a missing serial device must exit 1 and name the reason", p)
     elif case == "robot-sim-options":
