@@ -318,6 +318,18 @@ def connect_timeout(fastnav, robot_sim):
                            capture_output=True, text=True, timeout=30)
         if q.returncode == 0 or "--connect-timeout" not in q.stderr:
             fail(f"--connect-timeout {bad} must be refused", q)
+    # fastnav run takes the same option (one function adds every robot-link option).
+    with tempfile.TemporaryDirectory() as d:
+        run = [fastnav, "run", "--robot", f"tcp:127.0.0.1:{port}", "--map", room(d), "--start", "1.0,1.5,0",
+               "--goal", "3.0,1.5"]
+        q = subprocess.run(run + ["--connect-timeout", "0"], capture_output=True, text=True, timeout=30)
+        if q.returncode != 2 or "--connect-timeout" not in q.stderr:
+            fail("run --connect-timeout 0 must be refused", q)
+        t1 = time.monotonic()
+        q = subprocess.run(run + ["--connect-timeout", "1"], capture_output=True, text=True, timeout=30)
+        run_took = time.monotonic() - t1
+        if q.returncode != 1 or "refused" not in q.stderr.lower() or not 0.9 <= run_took <= 5.0:
+            fail(f"run --connect-timeout 1 against a refused port: exit 1 with the reason after 1 s ({run_took:.1f} s)", q)
     # A robot that accepts the connection but never answers: a clear handshake error.
     silent = socket.socket()
     silent.bind(("127.0.0.1", 0))
