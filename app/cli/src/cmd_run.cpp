@@ -198,8 +198,9 @@ int run_command(const RunArgs& a, const Platform& platform) {
     return 1;
   }
   if (c != hal::BaseStatus::ok) {
-    std::fprintf(stderr, "fastnav run: cannot connect to %s: %s%s%s\n", a.robot.c_str(), hal::to_string(c),
-                 opened.diagnostics ? ": " : "", opened.diagnostics ? opened.diagnostics().c_str() : "");
+    std::fprintf(stderr, "fastnav run: cannot connect to %s within %g s: %s%s%s\n", a.robot.c_str(),
+                 a.robot_choice.connect_timeout_s, hal::to_string(c), opened.diagnostics ? ": " : "",
+                 opened.diagnostics ? opened.diagnostics().c_str() : "");
     return 1;
   }
   StateTap tap(*opened.base);
