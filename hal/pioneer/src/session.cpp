@@ -188,6 +188,10 @@ hal::BaseStatus PioneerSession::handshake(hal::Micros deadline_us) noexcept {
 void PioneerSession::continue_from(const PioneerSession& earlier) noexcept {
   interpreter_ = earlier.interpreter_;
   continue_odometry_ = true;
+  // The same robot's CONFIG: a reconnect over a bad link need not wait for it again (a newer
+  // reply still replaces it).
+  config_payload_ = earlier.config_payload_;
+  config_size_ = earlier.config_size_;
 }
 
 hal::BaseStatus PioneerSession::open(hal::Micros timeout_us) noexcept {
@@ -199,7 +203,7 @@ hal::BaseStatus PioneerSession::open(hal::Micros timeout_us) noexcept {
   const hal::BaseStatus hs = handshake(deadline);
   if (hs != hal::BaseStatus::ok) return hs;
   if (!choose_params()) return hal::BaseStatus::refused;
-  config_size_ = 0;
+  if (!continue_odometry_) config_size_ = 0;
   update_description();
   // As ARIA: OPEN with argument 1 (the manuals list none; robots accept both), sonar, and a
   // CONFIG request: the reply carries the robot's own speed and acceleration settings.

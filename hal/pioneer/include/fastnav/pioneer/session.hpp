@@ -74,7 +74,8 @@ class PioneerSession {
   hal::BaseStatus open(hal::Micros timeout_us) noexcept;
   /// Carries the odometry of an earlier session with the same robot into this one (after a
   /// reconnect): the robot's counters went on while the link was down, so the pose stays
-  /// continuous instead of restarting within half the counter range. Call before open(). O(1).
+  /// continuous instead of restarting within half the counter range. Its CONFIG reply comes
+  /// along too, so open() does not wait for CONFIG again. Call before open(). O(1).
   void continue_from(const PioneerSession& earlier) noexcept;
   bool is_open() const noexcept { return open_; }
 
