@@ -213,8 +213,12 @@ int run_command(const RunArgs& a, const Platform& platform) {
     return 2;
   }
   // A profile faster than the robot is clamped to the robot's limits: say so.
-  for (const std::string& line : navigator.report().profile_clamped)
-    std::fprintf(stderr, "fastnav run: profile clamped to the robot: %s\n", line.c_str());
+  std::vector<std::string> clamped;
+  const nav::ProfileClamps& clamps = navigator.report().profile_clamped;
+  for (std::uint8_t i = 0; i < clamps.count; ++i) {
+    clamped.push_back(nav::to_string(clamps.items[i]));
+    std::fprintf(stderr, "fastnav run: profile clamped to the robot: %s\n", clamped.back().c_str());
+  }
   const auto publish = [&] {
     if (!telemetry) return;
     hal::TelemetryRecord record;
@@ -257,7 +261,7 @@ int run_command(const RunArgs& a, const Platform& platform) {
                      {"goal_x_m", ends->goal_x},
                      {"goal_y_m", ends->goal_y},
                      {"model", model},
-                     {"profile_clamped", r.profile_clamped}};
+                     {"profile_clamped", clamped}};
     if (!a.goal_name.empty()) j["goal_name"] = a.goal_name;
     if (telemetry) {
       j["telemetry"] = a.telemetry;

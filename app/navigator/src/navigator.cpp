@@ -189,7 +189,7 @@ std::string NavigatorImpl::start(const NavigatorSetup& setup) {
   robot_model_ = robot_.description();
   if (!(robot_model_.body.radius_m > 0.0F) || !(robot_model_.body.wheel_track_m > 0.0F))
     return "the robot's description has no body (radius and wheel track)";
-  const std::vector<std::string> clamped = clamp_to_robot(setup_.profile, robot_model_.limits);
+  const ProfileClamps clamped = clamp_to_robot(setup_.profile, robot_model_.limits);
   const core::CellXY s = setup.frame.cell_of(setup.start.position);
   goal_cell_ = setup.frame.cell_of(setup.goal);
   auto inside = [&](core::CellXY c) { return c.x >= 0 && c.y >= 0 && c.x < map.width && c.y < map.height; };
@@ -203,7 +203,7 @@ std::string NavigatorImpl::start(const NavigatorSetup& setup) {
   control_ = std::make_unique<detail::Control>(setup_.profile, robot_model_);
   report_ = NavReport{};
   report_.profile_clamped = clamped;
-  for (const std::string& line : clamped) trace("profile clamped: %s", line.c_str());
+  for (std::uint8_t i = 0; i < clamped.count && setup_.trace; ++i) trace("profile clamped: %s", to_string(clamped.items[i]).c_str());
   report_.state = NavState::plan;
   pending_ = maps_->pending.span();
   pending_.overflow = true;  // the first plan starts from scratch

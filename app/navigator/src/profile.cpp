@@ -115,14 +115,11 @@ const std::map<std::string, Setter>& setters() {
 
 }  // namespace
 
-std::vector<std::string> clamp_to_robot(Profile& profile, const core::MotionLimits& limits) {
-  std::vector<std::string> lowered;
+ProfileClamps clamp_to_robot(Profile& profile, const core::MotionLimits& limits) noexcept {
+  ProfileClamps lowered;
   const auto clamp = [&](float& value, float bound, const char* key, const char* what) {
-    if (!(bound > 0.0F) || value <= bound) return;
-    char line[160];
-    std::snprintf(line, sizeof line, "%s %.3g -> %.3g (the robot's %s)", key, static_cast<double>(value),
-                  static_cast<double>(bound), what);
-    lowered.emplace_back(line);
+    if (!(bound > 0.0F) || value <= bound || lowered.count >= lowered.items.size()) return;
+    lowered.items[lowered.count++] = ProfileClamp{key, what, value, bound};
     value = bound;
   };
   clamp(profile.max_speed_mps, limits.max_speed_mps, "max_speed_mps", "maximum speed");
@@ -134,6 +131,13 @@ std::vector<std::string> clamp_to_robot(Profile& profile, const core::MotionLimi
   clamp(profile.rot_accel_deg_s2, std::min(limits.rot_accel_deg_s2 > 0.0F ? limits.rot_accel_deg_s2 : rot_decel, rot_decel),
         "rot_accel_deg_s2", "rotational acceleration");
   return lowered;
+}
+
+std::string to_string(const ProfileClamp& c) {
+  char line[160];
+  std::snprintf(line, sizeof line, "%s %.3g -> %.3g (the robot's %s)", c.key, static_cast<double>(c.from),
+                static_cast<double>(c.to), c.bound);
+  return line;
 }
 
 std::optional<Profile> named_profile(const std::string& name) {

@@ -42,8 +42,8 @@ struct NavReport {
   std::uint32_t replans = 0;            ///< plans after the first
   std::uint32_t recoveries = 0;
   std::uint32_t cycles = 0;
-  /// Profile values lowered to the robot's own limits at the start, one line each.
-  std::vector<std::string> profile_clamped;
+  /// Profile values lowered to the robot's own limits at the start.
+  ProfileClamps profile_clamped;
   std::vector<double> cycle_us;          ///< compute time of each cycle (sense, costmap, plan, follow)
   std::vector<double> replan_us;         ///< time of each plan call
   std::vector<std::uint32_t> replan_expansions;

@@ -2,6 +2,8 @@
 // A navigation profile: every parameter of the controller, with the paper's two modes as named
 // profiles. M1: sonar decision distance 50 mm, no action limiters; M2: 225 mm, limiters on.
 // "fastnav" (the default) uses every echo the sonars give and the limiters.
+#include <array>
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
@@ -105,9 +107,24 @@ struct Profile {
   float link_fault_timeout_s = 2.0F;
 };
 
+/// One profile value lowered to the robot's limit: the key, the robot's limit it met, and the
+/// values before and after.
+struct ProfileClamp {
+  const char* key = "";
+  const char* bound = "";
+  float from = 0.0F, to = 0.0F;
+};
+/// The values clamp_to_robot lowered (at most the four it looks at). No heap.
+struct ProfileClamps {
+  std::array<ProfileClamp, 4> items{};
+  std::uint8_t count = 0;
+};
+
 /// Lowers the profile's speeds, turn rate and accelerations to what the robot can do (a limit
-/// of 0 is unknown and bounds nothing); one line per value lowered, naming it and the bound.
-std::vector<std::string> clamp_to_robot(Profile& profile, const core::MotionLimits& limits);
+/// of 0 is unknown and bounds nothing), and says which. O(1); allocates nothing.
+ProfileClamps clamp_to_robot(Profile& profile, const core::MotionLimits& limits) noexcept;
+/// "max_speed_mps 1.5 -> 1 (the robot's maximum speed)", for logs and reports (host code).
+std::string to_string(const ProfileClamp& clamp);
 
 /// "fastnav", "m1" or "m2"; nothing for another name.
 std::optional<Profile> named_profile(const std::string& name);
