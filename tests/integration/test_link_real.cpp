@@ -61,6 +61,25 @@ int drive(hal::RobotBase& base, double seconds, F&& command, hal::RobotState& st
   return fresh;
 }
 
+/// Like drive, but until `wanted` fresh states came or `seconds` passed; returns the seconds taken.
+/// For damaged links: how many states get through depends on where the damage falls, which
+/// depends on how the bytes are chunked, so the check is on whether they come, not how many a
+/// fixed window holds.
+template <class F>
+double drive_until_fresh(hal::RobotBase& base, int wanted, double seconds, F&& command, hal::RobotState& state) {
+  int fresh = 0;
+  const auto start = std::chrono::steady_clock::now();
+  const auto end = start + std::chrono::duration<double>(seconds);
+  while (fresh < wanted && std::chrono::steady_clock::now() < end) {
+    command();
+    const BaseStatus s = base.poll(state, 200 * kMicrosPerMilli);
+    if (s == BaseStatus::ok) ++fresh;
+    else if (s != BaseStatus::timeout) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  if (fresh < wanted) return -1.0;
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 void sleep_s(double s) { std::this_thread::sleep_for(std::chrono::duration<double>(s)); }
 
 /// Waits until `pred` holds or `seconds` pass; returns whether it held.
@@ -136,13 +155,17 @@ TEST_CASE("link: random bytes, bit flips and truncation: the link survives or re
   proxy.set_damage(d);
   hal::RobotState state{};
   int unexpected = 0;  // answers other than ok or link_fault
-  const int fresh = drive(base, 6.0, [&] {
+  // 20 states take 2 s on a clean link. Through this damage each truncation costs the session a
+  // fault and a reconnect (about a second), so they took 3.9-9.7 s in runs on an idle machine;
+  // the bound is for a loaded one. A link that stops recovering gets none after its last fault.
+  const double took = drive_until_fresh(base, 20, 30.0, [&] {
     const BaseStatus s = base.set_velocity(0.2F, 0.1F);
     if (s != BaseStatus::ok && s != BaseStatus::link_fault) ++unexpected;
   }, state);
   proxy.set_damage({});
+  INFO("20 fresh states took " << took << " s (-1: not within 30 s), faults " << base.health().faults << " (" << base.health().last_error << ")");
   CHECK(unexpected == 0);
-  CHECK(fresh >= 15);  // of about 60 states in 6 s, many still get through
+  CHECK(took > 0.0);
   CHECK(proxy.damaged() > 0);
   // Clean again: the link is (or comes back) up, and the stop reaches the robot.
   CHECK(eventually(8.0, [&] { return base.poll(state, 200 * kMicrosPerMilli) == BaseStatus::ok; }));
