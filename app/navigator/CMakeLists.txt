@@ -3,6 +3,12 @@ add_library(fastnav_navigator STATIC
   src/profile.cpp
   src/control.cpp
   src/escape.cpp
+  src/sensed_map.cpp
+  src/route.cpp
+  src/closer_look.cpp
+  src/collision_monitor.cpp
+  src/backup_room.cpp
+  src/recovery.cpp
   src/navigator.cpp)
 add_library(fastnav::navigator ALIAS fastnav_navigator)
 target_include_directories(fastnav_navigator PUBLIC include PRIVATE src)

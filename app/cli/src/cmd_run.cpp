@@ -17,8 +17,6 @@
 
 namespace fastnav::cli {
 namespace {
-constexpr std::int32_t kMaxSide = 1024;
-
 /// The robot base as the navigator sees it, keeping a copy of the newest state it polled (for
 /// the telemetry's motion and flags). Everything else is passed through.
 class StateTap final : public hal::ForwardingBase {
@@ -151,7 +149,7 @@ int run_command(const RunArgs& a, const Platform& platform) {
     return 2;
   }
   const maps::LoadedMap& map = *loaded.value;
-  auto grid = std::make_unique<core::Grid<kMaxSide, kMaxSide>>();
+  auto grid = std::make_unique<core::Grid<nav::kMaxMapSide, nav::kMaxMapSide>>();
   core::GridFrame frame;
   if (const std::string error = maps::to_core_grid(map, *grid, frame); !error.empty()) {
     std::fprintf(stderr, "fastnav run: --map %s: %s\n", a.map.c_str(), error.c_str());

@@ -7,11 +7,13 @@
 
 #include "fastnav/core/planner.hpp"
 #include "fastnav/maps/movingai.hpp"
+#include "fastnav/navigator/capacity.hpp"
 #include "stats.hpp"
 
 namespace fastnav::cli {
 
-inline constexpr std::int32_t kMaxMapSide = 1024;
+/// The host tools take what the controller takes (its one home: navigator/capacity.hpp).
+using nav::kMaxMapSide;
 using WorkGrid = core::Grid<kMaxMapSide, kMaxMapSide>;
 using WorkPlanner = core::FastAStar<kMaxMapSide, kMaxMapSide>;
 

@@ -14,6 +14,7 @@
 #include "fastnav/core/geometry.hpp"
 #include "fastnav/core/grid.hpp"
 #include "fastnav/hal/robot_base.hpp"
+#include "fastnav/navigator/capacity.hpp"
 #include "fastnav/navigator/profile.hpp"
 
 namespace fastnav::nav {
@@ -65,7 +66,7 @@ class NavigatorImpl;
 
 class Navigator {
  public:
-  /// The robot must be connected. Allocates its maps here (up to 1024 x 1024 cells).
+  /// The robot must be connected. Allocates its maps here (up to kMaxMapSide a side).
   explicit Navigator(hal::RobotBase& robot);
   ~Navigator();
   Navigator(const Navigator&) = delete;

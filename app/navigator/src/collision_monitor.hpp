@@ -1,0 +1,14 @@
+#pragma once
+// The collision monitor (when the profile has it on): every command's arc swept by the
+// robot's disc on the costmap, the speed capped so it still stops before any lethal cell.
+#include "cycle.hpp"
+
+namespace fastnav::nav::detail {
+
+/// (v, w) as the monitor lets it through: the speed capped so the disc stops before any lethal
+/// cell on its arc, the turn kept unless it swings the present motion into one (then straight
+/// on, the present turn rate or half the turn, whichever leaves most room). Off in the
+/// profile: (v, w) unchanged. O(arc samples x window cells); allocates nothing.
+Motion monitored(const Cycle& cycle, float v, float w);
+
+}  // namespace fastnav::nav::detail

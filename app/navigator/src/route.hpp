@@ -1,0 +1,74 @@
+#pragma once
+// The path the robot follows: planned on the costmap (from scratch or repaired), kept or
+// replaced on a periodic replan, in cells and in map metres. One job: the route and its
+// questions (is it blocked, do these changes touch it, what does the rest of it cost).
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "escape.hpp"
+#include "fastnav/core/geometry.hpp"
+#include "fastnav/core/grid.hpp"
+#include "fastnav/core/occupancy.hpp"
+#include "fastnav/core/planner.hpp"
+#include "fastnav/core/replanner.hpp"
+
+namespace fastnav::nav::detail {
+
+class Planners;
+struct PathStorage;
+
+class Route {
+ public:
+  Route();
+  ~Route();
+  Route(const Route&) = delete;
+  Route& operator=(const Route&) = delete;
+
+  /// Forgets the path; the next plans use D* Lite (`incremental`) or the fast A* from scratch.
+  void reset(bool incremental, const core::GridFrame& frame);
+
+  struct Outcome {
+    core::PlanResult result{};
+    double micros = 0.0;   ///< the plan call's compute time
+    bool adopted = false;  ///< found and taken (else kept, or none when not found)
+  };
+  /// Plans from `start` (the escape's exit when the robot stands in the inflated zone) to
+  /// `goal` with the cost changes `pending`. Not found: the route is empty. A `periodic` plan
+  /// whose cost is not below `keep_fraction` of the rest of the present route keeps the
+  /// present route. Adopted: the route in metres runs from `from` along the escape's way and
+  /// the cells to `goal_m`. O(the planner's search + path length).
+  Outcome plan(const core::GridView& costs, core::CellXY start, core::CellXY goal, const core::CellSpan& pending,
+               const Escape& escape, const core::Vec2& from, const core::Vec2& goal_m, bool periodic, float keep_fraction);
+  /// A one-off search with the fast A* on another grid (the known map alone), written into the
+  /// route's cells: the route is empty afterwards. The span is valid until the next plan.
+  std::span<const core::CellXY> plan_once(const core::GridView& costs, core::CellXY start, core::CellXY goal,
+                                           core::PlanResult& result);
+  void clear() noexcept;
+
+  /// Once per cycle: the index of the route's cell nearest `position`. O(path length).
+  void locate(const core::Vec2& position);
+  /// A cell ahead of the robot on the route is lethal or inscribed. O(path length).
+  bool blocked(const core::GridView& costs) const;
+  /// A changed cell lies within `corridor_m` of the route ahead (an overflowed list: yes).
+  /// O(changes x path length).
+  bool touched_by(const core::CellSpan& changes, float corridor_m) const;
+  /// The cost units of the route ahead on `costs`; UINT64_MAX when blocked. O(path length).
+  std::uint64_t remaining_cost(const core::GridView& costs) const;
+
+  std::span<const core::Vec2> metres() const noexcept { return path_m_; }
+  /// The adopted route's length in metres.
+  float length_m() const noexcept;
+
+ private:
+  std::unique_ptr<Planners> planners_;
+  std::unique_ptr<PathStorage> path_;
+  core::Replanner* replanner_ = nullptr;
+  core::GridFrame frame_{};
+  std::vector<core::Vec2> path_m_;
+  std::vector<core::CellXY> kept_;  ///< the route before a periodic replan
+  std::size_t index_ = 0;           ///< locate()'s answer for this cycle
+};
+
+}  // namespace fastnav::nav::detail
