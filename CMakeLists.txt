@@ -4,6 +4,7 @@ project(fastnav VERSION 0.1.0 LANGUAGES CXX)
 # One build for every target; options choose what is built, never #ifdefs in core or app.
 option(FASTNAV_BUILD_TESTS "Build the Catch2 test suites" ON)
 option(FASTNAV_BUILD_HOST "Build the host tools (app, linux_pc target)" ON)
+option(FASTNAV_FUZZ "Build the fuzz targets with libFuzzer, ASan and UBSan (clang only; scripts/fuzz)" OFF)
 # Cross targets (toolchains/, scripts/cross-test): the onboard computer's controller and the
 # bare-metal image of the core. CPU flags come from cmake/cpu/<FASTNAV_CPU>.cmake, never from
 # a toolchain file.

@@ -1,16 +1,5 @@
 # Map and scenario loaders: Moving AI grids and scenarios, ROS map_server maps (YAML + PGM/PNG),
 # plain images, ARIA/MobileSim .map files; writers for ROS maps, PNG pictures and Moving AI.
-option(FASTNAV_FUZZ "Build the fuzz targets with libFuzzer, ASan and UBSan (clang only)" OFF)
-
-set(_fastnav_libfuzzer OFF)
-if(FASTNAV_FUZZ)
-  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-    set(_fastnav_libfuzzer ON)
-  else()
-    message(WARNING "FASTNAV_FUZZ needs clang; building the fuzz targets with the standalone driver")
-  endif()
-endif()
-
 find_package(yaml-cpp REQUIRED)  # libyaml-cpp-dev
 find_package(PNG REQUIRED)       # libpng-dev
 # libnetpbm-dev ships no CMake package: an imported target from its header and library.

@@ -20,11 +20,10 @@ target_link_libraries(fastnav_pioneer_protocol PUBLIC fastnav::core fastnav::hal
 if(FASTNAV_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
-include(cmake/fuzz_pioneer_packet.cmake)  # tests/fuzz/fuzz_pioneer_packet.cpp
 if(FASTNAV_BUILD_TESTS)
   include(tests/param_file_tests.cmake)   # hal/pioneer/tests/test_param_file.cpp
 endif()
-include(cmake/fuzz_param_file.cmake)      # tests/fuzz/fuzz_param_file.cpp (after the packet target's clang check)
+include(cmake/fuzz.cmake)  # tests/fuzz/fuzz_pioneer_packet.cpp, fuzz_param_file.cpp
 
 # ---------------------------------------------------------------------------------------
 # The client backend: library `fastnav_pioneer` (src/client.cpp), added here later.
