@@ -17,7 +17,9 @@ target_link_libraries(fastnav_navigator PUBLIC fastnav::core fastnav::hal PRIVAT
 if(FASTNAV_BUILD_TESTS)
   add_executable(navigator_tests
     tests/test_profile.cpp
+    tests/test_parts.cpp
     tests/test_navigator.cpp)
   target_link_libraries(navigator_tests PRIVATE fastnav_test_main fastnav::navigator fastnav::host_sim fastnav_warnings)
+  target_include_directories(navigator_tests PRIVATE src)  # the parts, tested alone
   catch_discover_tests(navigator_tests TEST_PREFIX "navigator: " PROPERTIES TIMEOUT 300)
 endif()

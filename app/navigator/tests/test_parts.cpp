@@ -1,0 +1,160 @@
+// The navigator's parts alone, on core grids (no simulator): the route's keep-or-replace rule
+// and its questions, the progress clock, the backup room with and without rear sonars, and
+// which motion a recovery starts with.
+#include <catch2/catch.hpp>
+
+#include <vector>
+
+#include "backup_room.hpp"
+#include "cycle.hpp"
+#include "fastnav/core/cost.hpp"
+#include "fastnav/core/grid.hpp"
+#include "progress.hpp"
+#include "recovery.hpp"
+#include "route.hpp"
+
+namespace {
+
+using namespace fastnav;
+using nav::detail::Cycle;
+
+constexpr std::int32_t kSide = 40;  // a 4 m square at 10 cm
+
+struct World {
+  World() {
+    (void)grid.resize(kSide, kSide, core::cost::free_space);
+    view = grid.view();
+    robot.body = {0.25F, 0.425F, 0.25F, 0.25F, 0.33F};
+  }
+  void wall_x(std::int32_t x) {
+    for (std::int32_t y = 0; y < kSide; ++y) grid.set({x, y}, core::cost::lethal);
+  }
+  Cycle cycle() const {
+    return Cycle{profile, robot, frame, view, view, pose, state, driven_m, trajectory};
+  }
+  core::Grid<kSide, kSide> grid;
+  core::GridView view{};
+  core::GridFrame frame{};
+  nav::Profile profile = *nav::named_profile("fastnav");
+  core::RobotDescription robot{};
+  core::Pose2 pose{core::Vec2{2.0F, 2.0F}, 0.0F};
+  hal::RobotState state{};
+  double driven_m = 1.0;
+  std::vector<core::Vec2> trajectory;
+};
+
+}  // namespace
+
+TEST_CASE("parts: progress restarts its clock on progress and times out without it") {
+  nav::detail::Progress p;
+  p.start(0);
+  p.new_path(5.0F);
+  CHECK(p.update(4.0F, 1'000'000, 0.1F, 10.0F));        // 1 m closer: progress
+  CHECK(p.recovered() == 1);
+  CHECK(p.update(4.0F, 9'000'000, 0.1F, 10.0F));        // 8 s without: waiting
+  CHECK_FALSE(p.update(3.95F, 11'500'000, 0.1F, 10.0F));  // 5 cm is not progress; 10.5 s: out
+  CHECK(p.update(3.95F, 12'000'000, 0.1F, 10.0F));      // the clock restarted
+  CHECK(p.recovered() == 2);                             // no progress: the count runs on
+  CHECK(p.update(3.5F, 13'000'000, 0.1F, 10.0F));
+  CHECK(p.recovered() == 1);                             // progress cleared it
+}
+
+TEST_CASE("parts: the route adopts a plan, keeps it against a periodic plan that is no better, and answers for it") {
+  World w;
+  nav::detail::Route route;
+  route.reset(false, w.frame);
+  core::CellList<64> pending;
+  core::CellSpan none = pending.span();
+  const nav::detail::Escape no_escape;
+  const core::Vec2 goal_m = w.frame.center_of({30, 20});
+  auto first = route.plan(w.view, {20, 20}, {30, 20}, none, no_escape, w.pose.position, goal_m, false, 0.9F);
+  REQUIRE(first.result.status == core::PlanStatus::found);
+  CHECK(first.adopted);
+  CHECK(route.metres().size() == 11);  // the robot's place, cells 21..29, the goal
+  CHECK(route.length_m() == Approx(1.0F).margin(0.06F));
+  route.locate(w.pose.position);
+  CHECK(route.remaining_cost(w.view) == 10 * core::step::straight);
+  CHECK_FALSE(route.blocked(w.view));
+
+  // The same plan again, periodically: no better than 0.9 of the rest, so the route stays.
+  auto again = route.plan(w.view, {20, 20}, {30, 20}, none, no_escape, w.pose.position, goal_m, true, 0.9F);
+  CHECK(again.result.status == core::PlanStatus::found);
+  CHECK_FALSE(again.adopted);
+  CHECK(route.remaining_cost(w.view) == 10 * core::step::straight);
+
+  // A change beside the route touches it; one 2 m away does not (corridor 0.5 m).
+  core::CellList<4> changes;
+  core::CellSpan near = changes.span();
+  near.push({25, 22});
+  CHECK(route.touched_by(near, 0.5F));
+  near.clear();
+  near.push({25, 40});
+  CHECK_FALSE(route.touched_by(near, 0.5F));
+  near.overflow = true;
+  CHECK(route.touched_by(near, 0.5F));  // an overflowed list cannot say: assume it does
+
+  // A wall across the route blocks it, and its rest costs "blocked".
+  w.wall_x(25);
+  CHECK(route.blocked(w.view));
+  CHECK(route.remaining_cost(w.view) == UINT64_MAX);
+  auto walled = route.plan(w.view, {20, 20}, {30, 20}, none, no_escape, w.pose.position, goal_m, false, 0.9F);
+  CHECK(walled.result.status == core::PlanStatus::no_path);
+  CHECK_FALSE(walled.adopted);
+  CHECK_FALSE(route.blocked(w.view));  // no route is left to block
+}
+
+TEST_CASE("parts: without rear sonars a backup retraces covered ground only; at the start, the known map's free room") {
+  World w;
+  w.profile.backup_distance_m = 0.3F;
+  // Driven 1 m along +x to (2, 2): the way back is covered ground.
+  w.trajectory = {{1.0F, 2.0F}, {2.0F, 2.0F}};
+  CHECK(nav::detail::safe_backup_m(w.cycle()) == Approx(0.3F).margin(0.01F));
+  // Only 0.1 m of it covered: that is as far as it backs up.
+  w.trajectory = {{1.9F, 2.0F}, {2.0F, 2.0F}};
+  CHECK(nav::detail::safe_backup_m(w.cycle()) == Approx(0.1F + nav::detail::kRetraceToleranceM).margin(0.03F));
+  // At the start nothing is covered: the known map decides (free room behind: the full backup;
+  // a wall 0.45 m behind: up to where the disc and its margin would touch it).
+  w.driven_m = 0.0;
+  w.trajectory.clear();
+  CHECK(nav::detail::safe_backup_m(w.cycle()) == Approx(0.3F).margin(0.01F));
+  w.wall_x(15);  // x in [1.5, 1.6): 0.4 m behind the centre
+  CHECK(nav::detail::safe_backup_m(w.cycle()) < 0.15F);
+}
+
+TEST_CASE("parts: with rear sonars a backup goes as far as they hear free, not farther") {
+  World w;
+  w.profile.backup_distance_m = 0.5F;
+  w.robot.sonars.count = 1;
+  w.robot.sonars.present[0] = true;
+  w.robot.sonars.units[0] = {-0.2F, 0.0F, core::kPi};  // one transducer looking straight back
+  w.state.stamp_us = 5'000'000;
+  w.state.sonar_count = 1;
+  w.state.sonars[0] = {0.6F, 4'900'000, true};  // an echo 0.6 m behind the sonar
+  // Free behind the body: 0.2 + 0.6 - length_rear 0.25 - the monitor's margin.
+  const float expected = 0.8F - 0.25F - w.profile.monitor_margin_m;
+  CHECK(nav::detail::rear_free_m(w.cycle()) == Approx(expected).margin(1e-4F));
+  CHECK(nav::detail::safe_backup_m(w.cycle()) <= expected);
+  CHECK(nav::detail::safe_backup_m(w.cycle()) > expected - 0.05F);
+  // A reading older than kRearReadingAge says nothing: no room.
+  w.state.sonars[0].stamp_us = 3'000'000;
+  CHECK(nav::detail::rear_free_m(w.cycle()) == 0.0F);
+  CHECK(nav::detail::safe_backup_m(w.cycle()) == 0.0F);
+}
+
+TEST_CASE("parts: a recovery backs up when there is room, turns at the start, and gives way to the plan after a contact") {
+  World w;
+  nav::detail::Recovery r;
+  r.begin(nav::detail::RecoveryKind::no_progress, w.cycle(), 0.3F);
+  CHECK(r.backing_up());
+  r.begin(nav::detail::RecoveryKind::no_progress, w.cycle(), 0.05F);  // too short to be worth it
+  CHECK_FALSE(r.backing_up());
+  CHECK_FALSE(r.done());  // it turns
+  const nav::detail::Motion turn = r.step(w.cycle());
+  CHECK(turn.v_mps == 0.0F);
+  CHECK(turn.w_radps > 0.0F);
+  r.begin(nav::detail::RecoveryKind::contact, w.cycle(), 0.0F);  // a contact away from the start
+  CHECK(r.done());
+  w.driven_m = 0.0;
+  r.begin(nav::detail::RecoveryKind::contact, w.cycle(), 0.0F);  // a contact at the start: turn
+  CHECK_FALSE(r.done());
+}
