@@ -24,6 +24,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(FastnavWarnings)
 include(FastnavSanitizers)
+include(FastnavModule)  # fastnav_add_module(), fastnav_add_tests()
 # A sanitizer build does not build and run the libFuzzer targets again: they are clang
 # binaries with ASan + UBSan whatever the build type, built and run by the Release suite.
 # It replays the same corpora through the standalone driver instead, under its own sanitizers.

@@ -1,25 +1,23 @@
 # The navigation controller: sense, plan, follow, replan, recover, on hal::RobotBase only.
-add_library(fastnav_navigator STATIC
-  src/profile.cpp
-  src/control.cpp
-  src/escape.cpp
-  src/sensed_map.cpp
-  src/route.cpp
-  src/closer_look.cpp
-  src/collision_monitor.cpp
-  src/backup_room.cpp
-  src/recovery.cpp
-  src/navigator.cpp)
-add_library(fastnav::navigator ALIAS fastnav_navigator)
-target_include_directories(fastnav_navigator PUBLIC include PRIVATE src)
-target_link_libraries(fastnav_navigator PUBLIC fastnav::core fastnav::hal PRIVATE fastnav_warnings)
+fastnav_add_module(navigator
+  SOURCES
+    src/profile.cpp
+    src/control.cpp
+    src/escape.cpp
+    src/sensed_map.cpp
+    src/route.cpp
+    src/closer_look.cpp
+    src/collision_monitor.cpp
+    src/backup_room.cpp
+    src/recovery.cpp
+    src/navigator.cpp
+  PRIVATE_INCLUDES src
+  DEPENDS fastnav::core fastnav::hal)
 
-if(FASTNAV_BUILD_TESTS)
-  add_executable(navigator_tests
+fastnav_add_tests(navigator_tests PREFIX "navigator: " TIMEOUT 300
+  SOURCES
     tests/test_profile.cpp
-    tests/test_parts.cpp
-    tests/test_navigator.cpp)
-  target_link_libraries(navigator_tests PRIVATE fastnav_test_main fastnav::navigator fastnav::host_sim fastnav_warnings)
-  target_include_directories(navigator_tests PRIVATE src)  # the parts, tested alone
-  catch_discover_tests(navigator_tests TEST_PREFIX "navigator: " PROPERTIES TIMEOUT 300)
-endif()
+    tests/test_parts.cpp   # the parts alone (src/), on core grids
+    tests/test_navigator.cpp
+  INCLUDES src
+  DEPENDS fastnav::navigator fastnav::host_sim)

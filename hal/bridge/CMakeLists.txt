@@ -5,34 +5,28 @@
 # heap at set-up). Both depend on hal interfaces only; targets/ opens the posix devices.
 set(FASTNAV_BRIDGE_CODEC_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/isotp.cpp)
-add_library(fastnav_bridge_codec STATIC ${FASTNAV_BRIDGE_CODEC_SOURCES})
-add_library(fastnav::bridge_codec ALIAS fastnav_bridge_codec)
-target_include_directories(fastnav_bridge_codec PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(fastnav_bridge_codec PUBLIC fastnav::hal PRIVATE fastnav_warnings)
-target_compile_options(fastnav_bridge_codec PRIVATE -fno-exceptions -fno-rtti)
+fastnav_add_module(bridge_codec STATIC_RULES
+  SOURCES ${FASTNAV_BRIDGE_CODEC_SOURCES}
+  DEPENDS fastnav::hal)
 
 find_package(Threads REQUIRED)
-add_library(fastnav_bridge STATIC
-  src/can_byte_stream.cpp
-  src/endpoint.cpp
-  src/loopback_can.cpp
-  src/relay.cpp
-  src/stream_can_bus.cpp
-  src/telemetry.cpp
-  src/telemetry_publisher.cpp)
-add_library(fastnav::bridge ALIAS fastnav_bridge)
-target_include_directories(fastnav_bridge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(fastnav_bridge PUBLIC fastnav::bridge_codec fastnav::hal fastnav::pioneer Threads::Threads
-  PRIVATE fastnav_warnings)
+fastnav_add_module(bridge
+  SOURCES
+    src/can_byte_stream.cpp
+    src/endpoint.cpp
+    src/loopback_can.cpp
+    src/relay.cpp
+    src/stream_can_bus.cpp
+    src/telemetry.cpp
+    src/telemetry_publisher.cpp
+  DEPENDS fastnav::bridge_codec fastnav::hal fastnav::pioneer Threads::Threads)
 
-if(FASTNAV_BUILD_TESTS)
-  add_executable(bridge_tests
+fastnav_add_tests(bridge_tests PREFIX "bridge: " TIMEOUT 120
+  SOURCES
     tests/test_isotp.cpp
     tests/test_can_byte_stream.cpp
     tests/test_endpoint.cpp
     tests/test_relay.cpp
-    tests/test_telemetry.cpp)
-  target_link_libraries(bridge_tests PRIVATE fastnav_test_main fastnav::bridge fastnav_warnings)
-  catch_discover_tests(bridge_tests TEST_PREFIX "bridge: " PROPERTIES TIMEOUT 120)
-endif()
+    tests/test_telemetry.cpp
+  DEPENDS fastnav::bridge)
 include(cmake/fuzz_isotp.cmake)  # tests/fuzz/fuzz_isotp.cpp

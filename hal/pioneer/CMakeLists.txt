@@ -11,31 +11,34 @@ set(FASTNAV_PIONEER_PROTOCOL_SOURCES
 
 # The codec and the robot table have no I/O and no heap; they depend on the core's types only,
 # so the client, the emulator in host_sim and a bare-metal image can all use them.
-add_library(fastnav_pioneer_protocol STATIC ${FASTNAV_PIONEER_PROTOCOL_SOURCES})
-add_library(fastnav::pioneer_protocol ALIAS fastnav_pioneer_protocol)
-target_include_directories(fastnav_pioneer_protocol PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_compile_options(fastnav_pioneer_protocol PRIVATE -fno-exceptions -fno-rtti)
-target_link_libraries(fastnav_pioneer_protocol PUBLIC fastnav::core fastnav::hal PRIVATE fastnav_warnings)
+fastnav_add_module(pioneer_protocol STATIC_RULES
+  SOURCES ${FASTNAV_PIONEER_PROTOCOL_SOURCES}
+  DEPENDS fastnav::core fastnav::hal)
 
-if(FASTNAV_BUILD_TESTS)
-  add_subdirectory(tests)
-endif()
-if(FASTNAV_BUILD_TESTS)
-  include(tests/param_file_tests.cmake)   # hal/pioneer/tests/test_param_file.cpp
-endif()
+fastnav_add_tests(pioneer_protocol_tests PREFIX "pioneer: "
+  SOURCES
+    tests/test_codec.cpp
+    tests/test_reader.cpp
+    tests/test_reader_property.cpp
+    tests/test_robot_packets.cpp
+    tests/test_recorded_session.cpp
+    tests/test_robot_params.cpp
+  DEPENDS fastnav_test_hexlog fastnav::pioneer_protocol)
+# The `.p` file reader allocates nothing: the heap-use counter watches it. The fuzz target's
+# seeds are ARIA-looking files: the tests read them as the built-in entries.
+fastnav_add_tests(param_file_tests PREFIX "pioneer: " COUNT_ALLOCATIONS
+  SOURCES tests/test_param_file.cpp
+  DEFINITIONS FASTNAV_PARAM_FILE_CORPUS="${PROJECT_SOURCE_DIR}/tests/fuzz/corpus/param_file"
+  DEPENDS fastnav::pioneer_protocol)
 include(cmake/fuzz.cmake)  # tests/fuzz/fuzz_pioneer_packet.cpp, fuzz_param_file.cpp
 
-# ---------------------------------------------------------------------------------------
-# The client backend: library `fastnav_pioneer` (src/client.cpp), added here later.
-# ---------------------------------------------------------------------------------------
 # The client backend: the session state machine (handshake, commands, keep-alive, watchdogs),
 # the SIP interpreter (odometry unwrap) and PioneerBase (hal::RobotBase with a service thread
 # and reconnects). Host code: it may use threads and the heap.
 find_package(Threads REQUIRED)
-add_library(fastnav_pioneer STATIC
-  src/session.cpp
-  src/param_choice.cpp
-  src/pioneer_base.cpp)
-add_library(fastnav::pioneer ALIAS fastnav_pioneer)
-target_include_directories(fastnav_pioneer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(fastnav_pioneer PUBLIC fastnav::pioneer_protocol fastnav::hal Threads::Threads PRIVATE fastnav_warnings)
+fastnav_add_module(pioneer
+  SOURCES
+    src/session.cpp
+    src/param_choice.cpp
+    src/pioneer_base.cpp
+  DEPENDS fastnav::pioneer_protocol fastnav::hal Threads::Threads)
