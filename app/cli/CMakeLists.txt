@@ -1,22 +1,18 @@
-# The `fastnav` command-line tool's commands; targets/linux_pc holds its main().
-find_package(CLI11 REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
+# The command-line tools' commands: fastnav::cli_robot (cli::Tool, probe and run: cli_robot.cmake)
+# and fastnav::cli (every other command, on the host's libraries); targets/ hold the main()s.
+include(cli_robot.cmake)
+fastnav_add_cli_robot(MAP_READER known_map.cpp MAPS fastnav::maps)
+
 add_library(fastnav_cli STATIC
   src/cli.cpp
   src/names.cpp
-  src/robot_options.cpp
-  src/stats.cpp
   src/workspace.cpp
   src/cmd_scen.cpp
   src/cmd_bench.cpp
   src/cmd_demo.cpp
   src/cmd_occupancy_eval.cpp
-  src/cmd_probe.cpp
   src/cmd_replan_bench.cpp
   src/cmd_sim.cpp
-  src/cmd_run.cpp
-  src/known_map.cpp
-  src/profile_overrides.cpp
   src/sim_run.cpp
   src/map_input.cpp
   src/cmd_plan.cpp
@@ -26,5 +22,5 @@ add_library(fastnav::cli ALIAS fastnav_cli)
 target_include_directories(fastnav_cli PUBLIC include PRIVATE src)
 target_compile_definitions(fastnav_cli PRIVATE FASTNAV_DEFAULT_DATA_DIR="${FASTNAV_SHARED_DIR}/movingai")
 target_link_libraries(fastnav_cli
-  PUBLIC fastnav::core fastnav::hal
+  PUBLIC fastnav::cli_robot fastnav::core fastnav::hal
   PRIVATE fastnav::maps fastnav::peers fastnav::navigator fastnav::scenarios fastnav::render fastnav::offline CLI11::CLI11 nlohmann_json::nlohmann_json fastnav_warnings)

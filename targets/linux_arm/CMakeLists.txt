@@ -1,13 +1,13 @@
 # targets/linux_arm: fastnav-arm, the navigation controller for the robot's onboard computer
-# (aarch64 or armhf Linux): `run` (the controller on a Pioneer over serial or TCP) and `probe`,
-# the same commands as the host tool's, from the same sources (app/cli), over the same
-# backends (hal/pioneer, hal/posix) and controller (app/navigator), with the map readers that
-# need no library (app/maps: Moving AI and ARIA/MobileSim, through maps::load_text_map, and
-# maps::to_core_grid). Without the host tool's offline commands, other map formats and simulator, so it needs no Boost, libpng,
-# yaml-cpp or netpbm built for the target: CLI11 and nlohmann-json are header-only. Configure with a toolchains/ file and
-# -DFASTNAV_BUILD_HOST=OFF -DFASTNAV_BUILD_LINUX_ARM=ON (scripts/cross-test does).
-find_package(CLI11 REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
+# (aarch64 or armhf Linux): the robot commands `run` and `probe` (app/cli's fastnav::cli_robot,
+# the host tool's own) on the Linux board (targets/linux_board: serial, TCP and CAN links to a
+# Pioneer, telemetry sinks), with the controller (app/navigator) and the map readers that need no
+# library (app/maps: Moving AI and ARIA/MobileSim, through maps::load_text_map, and
+# maps::to_core_grid). Without the host tool's offline commands, other map formats and simulator,
+# so it needs no Boost, libpng, yaml-cpp or netpbm built for the target: CLI11 and nlohmann-json
+# are header-only. Configure with a toolchains/ file and -DFASTNAV_BUILD_HOST=OFF
+# -DFASTNAV_BUILD_LINUX_ARM=ON (scripts/cross-test does). In a host build (an Arm machine) it
+# links the host's libraries instead, and its `run` reads every map format.
 
 # The libraries the controller needs, when the host build did not bring them; only what
 # fastnav-arm links is built, and their own test suites stay with the host build.
@@ -18,28 +18,25 @@ if(NOT TARGET fastnav::navigator)
     add_subdirectory(${PROJECT_SOURCE_DIR}/app/navigator ${CMAKE_BINARY_DIR}/app/navigator EXCLUDE_FROM_ALL)
   endblock()
 endif()
+if(NOT TARGET fastnav::cli_robot)
+  # app/maps' readers that need no library (its CMakeLists finds libpng, yaml-cpp and netpbm).
+  set(_maps ${PROJECT_SOURCE_DIR}/app/maps)
+  add_library(fastnav_maps_text STATIC
+    ${_maps}/src/movingai.cpp
+    ${_maps}/src/aria_map.cpp
+    ${_maps}/src/load_text.cpp
+    ${_maps}/src/loaded_map.cpp
+    ${_maps}/src/core_grid.cpp
+    ${_maps}/src/file_bytes.cpp)
+  target_include_directories(fastnav_maps_text PUBLIC ${_maps}/include PRIVATE ${_maps}/src)
+  target_link_libraries(fastnav_maps_text PUBLIC fastnav::core PRIVATE fastnav_warnings)
+  include(${PROJECT_SOURCE_DIR}/app/cli/cli_robot.cmake)
+  fastnav_add_cli_robot(MAP_READER known_map_text.cpp MAPS fastnav_maps_text)
+endif()
 
 add_subdirectory(${PROJECT_SOURCE_DIR}/targets/linux_board ${CMAKE_BINARY_DIR}/targets/linux_board)
-set(_cli ${PROJECT_SOURCE_DIR}/app/cli)
-set(_maps ${PROJECT_SOURCE_DIR}/app/maps)
-add_executable(fastnav-arm
-  main.cpp
-  ${_cli}/src/cmd_run.cpp
-  ${_cli}/src/cmd_probe.cpp
-  ${_cli}/src/robot_options.cpp
-  ${_cli}/src/profile_overrides.cpp
-  ${_cli}/src/stats.cpp
-  ${_cli}/src/known_map_text.cpp
-  ${_maps}/src/movingai.cpp
-  ${_maps}/src/aria_map.cpp
-  ${_maps}/src/load_text.cpp
-  ${_maps}/src/loaded_map.cpp
-  ${_maps}/src/core_grid.cpp
-  ${_maps}/src/file_bytes.cpp)
-target_include_directories(fastnav-arm PRIVATE ${_cli}/include ${_cli}/src ${_maps}/include ${_maps}/src)
-target_link_libraries(fastnav-arm PRIVATE
-  fastnav::navigator fastnav_linux_board fastnav::pioneer fastnav::posix fastnav::hal fastnav::core
-  CLI11::CLI11 nlohmann_json::nlohmann_json fastnav_warnings)
+add_executable(fastnav-arm main.cpp)
+target_link_libraries(fastnav-arm PRIVATE fastnav::cli_robot fastnav_linux_board fastnav_warnings)
 
 # Under qemu-user (a cross build) or natively (an Arm machine): fastnav-arm against the host
 # simulator over TCP and a pty, with the host tool's own end-to-end checks. The simulator is a

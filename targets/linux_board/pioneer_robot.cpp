@@ -1,9 +1,20 @@
-#include "pioneer_robot.hpp"
+// The Pioneer backend as the tool's robot, on any link of the board: serial:DEVICE[@BAUD] and
+// tcp:HOST:PORT (hal/posix), can:IFACE[:TXID:RXID] and udpcan:LOCAL:PEER[:TXID:RXID] (ISO-TP,
+// hal/bridge); the parameters the user chose, and the reports the tool prints.
+#include <functional>
+#include <optional>
+#include <variant>
 
 #include "fastnav/pioneer/param_choice.hpp"
+#include "fastnav/pioneer/pioneer_base.hpp"
+#include "fastnav/posix/robot_address.hpp"
+#include "links.hpp"
 
 namespace fastnav::linux_board {
+namespace {
 
+/// The base configuration for `choice` (the named model, the parameter file's text), or
+/// nothing with `out.error` set and `out.bad_address` (a usage error: exit 2).
 std::optional<pioneer::BaseConfig> base_config(const cli::RobotChoice& choice, cli::OpenedRobot& out) {
   pioneer::ParamChoice chosen = pioneer::choose_params(choice.model, choice.params_file);
   if (!chosen.ok()) {
@@ -17,8 +28,25 @@ std::optional<pioneer::BaseConfig> base_config(const cli::RobotChoice& choice, c
   return config;
 }
 
-void attach(cli::OpenedRobot& out, std::unique_ptr<pioneer::PioneerBase> base, const cli::RobotChoice& choice) {
+/// Puts `base` into `out` with its link diagnostics (the base's counters, and the CAN link's
+/// when `can_stats` holds them), model report and newest error.
+void attach(cli::OpenedRobot& out, std::unique_ptr<pioneer::PioneerBase> base, const cli::RobotChoice& choice,
+            std::shared_ptr<std::function<bridge::LinkStats()>> can_stats) {
   pioneer::PioneerBase* raw = base.get();
+  out.diagnostics = [raw, can_stats] {
+    const pioneer::BaseHealth h = raw->health();
+    std::string d = "faults " + std::to_string(h.faults) + ", reconnects " + std::to_string(h.reconnects) +
+                    ", bad checksums " + std::to_string(h.reader.bad_checksums) + ", junk bytes " +
+                    std::to_string(h.reader.junk_bytes) + ", pulses " + std::to_string(h.session.pulses_sent) +
+                    ", watchdog stops " + std::to_string(h.session.watchdog_stops);
+    if (can_stats && *can_stats) {
+      const bridge::LinkStats l = (*can_stats)();
+      d += ", CAN frames in " + std::to_string(l.frames_in) + " out " + std::to_string(l.frames_out) +
+           ", messages dropped " + std::to_string(l.dropped_messages) + ", error frames " + std::to_string(l.error_frames);
+    }
+    if (!h.last_error.empty()) d += ", last error: " + h.last_error;
+    return d;
+  };
   const std::string source = choice.params_file.empty() ? "built-in" : choice.params_file;
   out.model_report = [raw, source] {
     const pioneer::RobotParams p = raw->params();
@@ -42,6 +70,59 @@ void attach(cli::OpenedRobot& out, std::unique_ptr<pioneer::PioneerBase> base, c
   };
   out.last_error = [raw] { return raw->health().last_error; };
   out.base = std::move(base);
+}
+
+bool is_can_address(const std::string& text) { return text.rfind("can:", 0) == 0 || text.rfind("udpcan:", 0) == 0; }
+
+}  // namespace
+
+cli::OpenedRobot open_pioneer(const std::string& text, const cli::RobotChoice& choice, const hal::Clock& clock) {
+  cli::OpenedRobot out;
+  pioneer::LinkOpener opener;
+  bool modem_preamble = false;
+  std::shared_ptr<std::function<bridge::LinkStats()>> can_stats;
+  if (is_can_address(text)) {
+    auto parsed = bridge::parse_link_endpoint(text);
+    if (!parsed || !is_can_link(*parsed.value)) {
+      out.error = parsed ? "robot address '" + text + "': not a CAN address" : parsed.error;
+      out.bad_address = true;
+      return out;
+    }
+    const bridge::LinkEndpoint where = *parsed.value;
+    // A clear error now rather than five silent reconnects later.
+    if (auto probe = open_link_bus(where); !probe) {
+      out.error = probe.error();
+      return out;
+    }
+    can_stats = std::make_shared<std::function<bridge::LinkStats()>>();
+    opener = [where, &clock, can_stats]() -> pioneer::OpenedLink {
+      bridge::OpenedStream s = open_can_link(where, clock);
+      *can_stats = s.stats;
+      return {std::move(s.stream), s.error};
+    };
+  } else {
+    auto address = posix::parse_robot_address(text);
+    if (!address) {
+      out.error = address.error();
+      out.bad_address = true;
+      return out;
+    }
+    const posix::RobotAddress where = address.value();
+    opener = [where]() -> pioneer::OpenedLink {
+      auto link = posix::open_robot_link(where, kOpenTimeout);
+      if (!link) return {nullptr, link.error()};
+      return {std::move(link).value(), {}};
+    };
+    // ARIA's radio-modem string: harmless for a robot (it skips bytes before a header) and
+    // needed by the serial-to-radio bridges some Pioneers carry.
+    modem_preamble = std::holds_alternative<posix::SerialAddress>(where);
+  }
+  std::optional<pioneer::BaseConfig> config = base_config(choice, out);
+  if (!config) return out;
+  config->session.send_modem_preamble = modem_preamble;
+  auto base = std::make_unique<pioneer::PioneerBase>(std::move(opener), clock, std::move(*config));
+  attach(out, std::move(base), choice, std::move(can_stats));
+  return out;
 }
 
 }  // namespace fastnav::linux_board

@@ -1,5 +1,5 @@
-#include "fastnav/cli/cli.hpp"
-
+// The host commands (the tools' offline planning, benchmarks, simulator, bridge and telemetry);
+// robot_commands.cpp has the robot commands, probe and run.
 #include <CLI/CLI.hpp>
 #include <cctype>
 #include <cstdio>
@@ -8,21 +8,15 @@
 
 #include "commands.hpp"
 #include "names.hpp"
-#include "robot_options.hpp"
+#include "option_checks.hpp"
+#include "text_numbers.hpp"
+#include "tool.hpp"
 
 namespace fastnav::cli {
 namespace {
 
-// A number in [lo, hi]; NaN and text are refused with a message that says what is wanted.
-CLI::Validator number_in(double lo, double hi, const std::string& what) {
-  return CLI::Validator(
-      [lo, hi, what](std::string& text) -> std::string {
-        double v = 0;
-        if (!CLI::detail::lexical_cast(text, v) || !(v >= lo && v <= hi)) return "'" + text + "' is not " + what;
-        return {};
-      },
-      what);
-}
+/// The widest --seeds range: B - A at most this.
+constexpr std::uint64_t kMaxSeedSpan = 100000;
 
 void add_heuristic_options(CLI::App& cmd, std::string& heuristic, double& weight) {
   std::vector<std::string> names;
@@ -36,16 +30,6 @@ void add_heuristic_options(CLI::App& cmd, std::string& heuristic, double& weight
       ->check(number_in(0.0, 255.0, "a weight from 0 to 255"));
 }
 
-// "WxH" into two positive sizes; false when the text is anything else.
-bool parse_size(const std::string& text, int& width, int& height) {
-  char tail = 0;
-  int w = 0, h = 0;
-  if (std::sscanf(text.c_str(), "%dx%d%c", &w, &h, &tail) != 2 || w <= 0 || h <= 0) return false;
-  width = w;
-  height = h;
-  return true;
-}
-
 core::Heuristic heuristic_from(const std::string& name) {
   std::string lower = name;
   for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -54,13 +38,18 @@ core::Heuristic heuristic_from(const std::string& name) {
 
 }  // namespace
 
-int run(int argc, char** argv, const Platform& platform) {
-  CLI::App app{"fastnav: fast A* navigation for a Pioneer 2DX-class robot"};
-  app.require_subcommand(1);
-  int rc = 0;
+void Tool::add_host_commands() {
+  Impl& t = *impl_;
+  CLI::App& app = t.app;
+  // The callbacks run after this returns: every name they use refers to the tool's own objects
+  // (a reference captured by reference is the object it is bound to).
+  const Platform& platform = t.platform;
+  int& rc = t.rc;
 
-  ScenArgs scen;
-  std::string scen_heuristic = "octile", bench_heuristic = "octile";
+  ScenArgs& scen = t.keep<ScenArgs>();
+  std::string& scen_heuristic = t.keep<std::string>();
+  std::string& bench_heuristic = t.keep<std::string>();
+  scen_heuristic = bench_heuristic = "octile";
   auto* s = app.add_subcommand("scen", "run every query of a Moving AI scenario and check it against the published optimum");
   s->add_option("map", scen.map, "Moving AI .map file")->required();
   s->add_option("scen", scen.scen, "Moving AI .scen file")->required();
@@ -71,7 +60,7 @@ int run(int argc, char** argv, const Platform& platform) {
     rc = scen_command(scen);
   });
 
-  BenchArgs bench;
+  BenchArgs& bench = t.keep<BenchArgs>();
   auto* b = app.add_subcommand("bench", "time fastnav, the textbook A* and Boost.Graph A* side by side on the same queries");
   b->add_option("map", bench.map, "Moving AI .map file")->required();
   b->add_option("scen", bench.scen, "Moving AI .scen file")->required();
@@ -87,7 +76,7 @@ int run(int argc, char** argv, const Platform& platform) {
     rc = bench_command(bench);
   });
 
-  DemoArgs demo;
+  DemoArgs& demo = t.keep<DemoArgs>();
   demo.data_dir = FASTNAV_DEFAULT_DATA_DIR;
   auto* d = app.add_subcommand("demo", "offline planning demo: every shared Moving AI map, then a side-by-side benchmark");
   d->add_option("--data", demo.data_dir, "folder of .map/.scen pairs")->capture_default_str();
@@ -95,7 +84,7 @@ int run(int argc, char** argv, const Platform& platform) {
       ->check(number_in(0.0, 1e6, "a number of seconds from 0 to 1e6"));
   d->callback([&] { rc = demo_command(demo); });
 
-  OccupancyEvalArgs occ;
+  OccupancyEvalArgs& occ = t.keep<OccupancyEvalArgs>();
   auto* o = app.add_subcommand("occupancy-eval", "drive a scripted route through a built-in world and score the sonar occupancy grid");
   o->add_option("--world", occ.world, "room (the paper's 6 m x 8 m room, default) or office")
       ->check(CLI::IsMember({"room", "office"}));
@@ -103,20 +92,8 @@ int run(int argc, char** argv, const Platform& platform) {
   o->add_flag("--json", occ.json, "print one JSON object");
   o->callback([&] { rc = occupancy_eval_command(occ, platform); });
 
-  ProbeArgs probe;
-  auto* pr = app.add_subcommand("probe", "connect to a robot, report its identity, SIP rate and sonars; --drive moves it a little");
-  pr->add_option("--robot", probe.robot, "tcp:HOST:PORT (MobileSim, AMRISim, fastnav-robot-sim: port 8101) or serial:DEVICE[@BAUD]")
-      ->required()
-      ->option_text("ADDRESS");
-  add_robot_link_options(*pr, probe.robot_choice);
-  pr->add_option("--seconds", probe.seconds, "seconds to watch the SIPs (default 3)")
-      ->check(number_in(0.1, 3600.0, "a number of seconds from 0.1 to 3600"));
-  pr->add_flag("--drive", probe.drive, "then drive 200 mm/s for 2 s, turn 20 deg/s for 2 s, stop, and report the odometry change");
-  pr->add_flag("--json", probe.json, "print one JSON object");
-  pr->callback([&] { rc = probe_command(probe, platform); });
-
-  SimArgs sim;
-  std::string seeds;
+  SimArgs& sim = t.keep<SimArgs>();
+  std::string& seeds = t.keep<std::string>();
   auto* si = app.add_subcommand("sim", "the navigation controller on the built-in host simulator (the main job)");
   si->add_option("--scenario", sim.scenario, "paper-room (default), random, docked (a start facing a wall), office-1000, two-room-office")
       ->check(CLI::IsMember({"paper-room", "random", "docked", "office-1000", "two-room-office"}));
@@ -134,17 +111,11 @@ int run(int argc, char** argv, const Platform& platform) {
   si->add_flag("--trace", sim.trace, "print the controller's events to stderr");
   si->callback([&] {
     if (!seeds.empty()) {
-      const auto dots = seeds.find("..");
-      unsigned long long first = 0, last = 0;
-      char tail = 0;
-      if (dots == std::string::npos || std::sscanf(seeds.c_str(), "%llu..%llu%c", &first, &last, &tail) != 2 ||
-          first > last || last - first > 100000) {
-        std::fprintf(stderr, "fastnav sim: --seeds expects A..B with A <= B, got '%s'\n", seeds.c_str());
+      if (const std::string why = parse_range(seeds, kMaxSeedSpan, sim.seed_from, sim.seed_to); !why.empty()) {
+        std::fprintf(stderr, "fastnav sim: --seeds expects A..B with A <= B, got '%s': %s\n", seeds.c_str(), why.c_str());
         rc = 2;
         return;
       }
-      sim.seed_from = first;
-      sim.seed_to = last;
       if (sim.scenario == "paper-room") sim.scenario = "random";
     } else {
       sim.seed_from = sim.seed_to = sim.seed;
@@ -152,7 +123,7 @@ int run(int argc, char** argv, const Platform& platform) {
     rc = sim_command(sim, platform);
   });
 
-  ReplanBenchArgs replan;
+  ReplanBenchArgs& replan = t.keep<ReplanBenchArgs>();
   auto* rb = app.add_subcommand("replan-bench", "replan while driving: fast A* from scratch vs D* Lite, on identical grids");
   rb->add_option("--map", replan.map, "Moving AI .map file (default: a 1000x1000 office floor made from the seed)")
       ->option_text("FILE");
@@ -162,50 +133,13 @@ int run(int argc, char** argv, const Platform& platform) {
   rb->add_flag("--json", replan.json, "print one JSON object");
   rb->callback([&] { rc = replan_bench_command(replan); });
 
-  RunArgs run_args;
-  std::string start_text, goal_text;
-  auto* ru = app.add_subcommand("run", "the navigation controller on a real link: a Pioneer, MobileSim/AMRISim or fastnav-robot-sim");
-  ru->add_option("--robot", run_args.robot, "tcp:HOST:PORT or serial:DEVICE[@BAUD]")->required()->option_text("ADDRESS");
-  add_robot_link_options(*ru, run_args.robot_choice);
-  ru->add_option("--map", run_args.map,
-                 "the known map: Moving AI .map, ROS map_server .yaml, PNG/PGM image, ARIA .map")
-      ->required()
-      ->option_text("FILE");
-  ru->add_option("--resolution", run_args.resolution_m, kRunResolutionHelp)
-      ->check(number_in(0.01, 10.0, "a cell size from 0.01 to 10 m"));
-  ru->add_option("--start", start_text, kRunStartHelp)
-      ->required()
-      ->option_text("X,Y,DEG|dock|home");
-  ru->add_option("--goal", goal_text, kRunGoalHelp)
-      ->required()
-      ->option_text("X,Y|NAME");
-  ru->add_option("--mode", run_args.mode, "m1, m2 or fastnav (default)")->check(CLI::IsMember({"m1", "m2", "fastnav"}));
-  ru->add_option("--config", run_args.config, "a JSON object of profile parameters")->option_text("FILE");
-  ru->add_option("--set", run_args.set, "override a profile parameter, KEY=VALUE (repeatable)")->option_text("KEY=VALUE");
-  ru->add_flag("--json", run_args.json, "print one JSON object");
-  ru->add_flag("--trace", run_args.trace, "print the controller's events to stderr");
-  ru->add_option("--telemetry", run_args.telemetry,
-                 "publish the controller's telemetry (pose, motion, navigator state, goal): can:IFACE[:ID] (0x6F0), "
-                 "udpcan:LOCAL:PEER[:ID] or tcp-listen:HOST:PORT")
-      ->option_text("ENDPOINT");
-  ru->add_option("--telemetry-hz", run_args.telemetry_hz,
-                 "telemetry records per second (default: one per control cycle)")
-      ->check(number_in(0.1, 1000.0, "a rate from 0.1 to 1000 Hz"));
-  ru->callback([&] {
-    if (const std::string error = parse_run_places(start_text, goal_text, run_args); !error.empty()) {
-      std::fprintf(stderr, "fastnav run: %s\n", error.c_str());
-      rc = 2;
-      return;
-    }
-    rc = run_command(run_args, platform);
-  });
-
-  PlanArgs plan;
-  std::string plan_heuristic = "octile";
+  PlanArgs& plan = t.keep<PlanArgs>();
+  std::string& plan_heuristic = t.keep<std::string>();
+  plan_heuristic = "octile";
   auto* pl = app.add_subcommand("plan", "plan one query with the fast A*: status, cost, length, expansions, time; --png draws the search");
   pl->add_option("--map", plan.map, "map file: Moving AI .map, ROS map_server .yaml, PNG/PGM image (with --resolution), ARIA .map")->option_text("FILE");
   pl->add_flag("--figure", plan.figure, "plan on the paper's test map (its Figure) instead of a file");
-  std::string plan_figure_size;
+  std::string& plan_figure_size = t.keep<std::string>();
   pl->add_option("--figure-size", plan_figure_size, "with --figure: its size in cells (default 200x160)")->option_text("WxH");
   pl->add_option("--start", plan.start, "x,y in cells (x column, y row from the top-left), or metres with --metres")
       ->option_text("X,Y");
@@ -230,9 +164,9 @@ int run(int argc, char** argv, const Platform& platform) {
     rc = plan_command(plan);
   });
 
-  SweepArgs sweep;
-  std::vector<std::string> sweep_formulas;
-  std::string sweep_figure_size;
+  SweepArgs& sweep = t.keep<SweepArgs>();
+  auto& sweep_formulas = t.keep<std::vector<std::string>>();
+  std::string& sweep_figure_size = t.keep<std::string>();
   auto* sw = app.add_subcommand("sweep", "the paper's Tables 1 and 2: each formula's weight raised while the time falls, textbook vs fast A*");
   sw->add_option("--map", sweep.map, "map file, any format plan reads (default: the paper's test map, built in)")->option_text("FILE");
   sw->add_option("--start", sweep.start, "x,y in cells, or metres with --metres (required with --map)")->option_text("X,Y");
@@ -287,7 +221,7 @@ int run(int argc, char** argv, const Platform& platform) {
     rc = sweep_command(sweep, platform);
   });
 
-  BridgeArgs bridge;
+  BridgeArgs& bridge = t.keep<BridgeArgs>();
   auto* br = app.add_subcommand("bridge", "relay the robot link between two endpoints (serial, TCP, pty, CAN via ISO-TP) with counters and telemetry");
   const std::string endpoint_forms =
       "serial:DEVICE[@BAUD], tcp:HOST:PORT (reconnects), tcp-listen:HOST:PORT, pty:LINK, "
@@ -309,7 +243,7 @@ int run(int argc, char** argv, const Platform& platform) {
                "is lost (for a supervisor; default: wait for it and reopen it)");
   br->callback([&] { rc = bridge_command(bridge, platform); });
 
-  TelemetryArgs telemetry;
+  TelemetryArgs& telemetry = t.keep<TelemetryArgs>();
   auto* te = app.add_subcommand("telemetry", "read the telemetry a bridge publishes: pose, robot flags, navigator state, goal");
   te->add_option("--from", telemetry.from, "can:IFACE[:ID], udpcan:LOCAL:PEER[:ID] or tcp:HOST:PORT")->required()->option_text("ENDPOINT");
   te->add_option("--count", telemetry.count, "stop after N records")->check(number_in(0.0, 1e12, "a count"));
@@ -317,19 +251,6 @@ int run(int argc, char** argv, const Platform& platform) {
       ->check(number_in(0.0, 1e7, "a number of seconds from 0 to 1e7"));
   te->add_flag("--json", telemetry.json, "one JSON object per record");
   te->callback([&] { rc = telemetry_command(telemetry, platform); });
-
-  if (argc > 1 && argv[1][0] != '-' && app.get_subcommands([&](CLI::App* c) { return c->check_name(argv[1]); }).empty()) {
-    std::fprintf(stderr, "fastnav: unknown command '%s' (commands: sim, scen, bench, demo, plan, sweep, occupancy-eval, probe, replan-bench, run, bridge, telemetry; see --help)\n", argv[1]);
-    return 2;
-  }
-
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
-  }
-  return rc;
 }
 
 }  // namespace fastnav::cli

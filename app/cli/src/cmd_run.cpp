@@ -2,6 +2,7 @@
 // fastnav-robot-sim), with a map file, a start pose and a goal.
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -14,6 +15,7 @@
 #include "known_map.hpp"
 #include "fastnav/navigator/navigator.hpp"
 #include "stats.hpp"
+#include "text_numbers.hpp"
 
 namespace fastnav::cli {
 namespace {
@@ -115,16 +117,21 @@ std::optional<Ends> resolve_ends(const RunArgs& a, const maps::LoadedMap& map, c
 }  // namespace
 
 std::string parse_run_places(const std::string& start_text, const std::string& goal_text, RunArgs& a) {
-  char tail = 0;
   if (start_text == "dock" || start_text == "home") {
     a.start_name = start_text;
-  } else if (std::sscanf(start_text.c_str(), "%lf,%lf,%lf%c", &a.start_x, &a.start_y, &a.start_heading_deg, &tail) != 3 ||
-             !std::isfinite(a.start_x) || !std::isfinite(a.start_y) || !std::isfinite(a.start_heading_deg)) {
+  } else if (std::array<double, 3> p{}; parse_fields(start_text, ',', p) && std::isfinite(p[0]) && std::isfinite(p[1]) &&
+                                         std::isfinite(p[2])) {
+    a.start_x = p[0];
+    a.start_y = p[1];
+    a.start_heading_deg = p[2];
+  } else {
     return "--start expects x,y,heading or dock|home, got '" + start_text + "'";
   }
   // Anything that is not x,y is the name of one of the map's goals (looked up with the map).
-  if (std::sscanf(goal_text.c_str(), "%lf,%lf%c", &a.goal_x, &a.goal_y, &tail) != 2 || !std::isfinite(a.goal_x) ||
-      !std::isfinite(a.goal_y)) {
+  if (std::array<double, 2> p{}; parse_fields(goal_text, ',', p) && std::isfinite(p[0]) && std::isfinite(p[1])) {
+    a.goal_x = p[0];
+    a.goal_y = p[1];
+  } else {
     if (goal_text.empty()) return "--goal expects x,y or the name of a goal of the map, got ''";
     a.goal_name = goal_text;
   }

@@ -1,5 +1,6 @@
 #pragma once
-// The tool's commands; cli.cpp parses the command line into these arguments.
+// The tool's commands; cli.cpp (host commands) and robot_commands.cpp (probe, run) parse the
+// command line into these arguments.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -42,7 +43,7 @@ struct OccupancyEvalArgs {
 int occupancy_eval_command(const OccupancyEvalArgs& args, const Platform& platform);
 
 struct ProbeArgs {
-  std::string robot;     ///< tcp:HOST:PORT or serial:DEVICE[@BAUD]
+  std::string robot;     ///< tcp:HOST:PORT, serial:DEVICE[@BAUD], can:..., udpcan:... (the board parses it)
   double seconds = 3.0;  ///< how long to watch the SIPs before driving
   bool drive = false;
   bool json = false;
@@ -74,7 +75,7 @@ struct ReplanBenchArgs {
 int replan_bench_command(const ReplanBenchArgs& args);
 
 struct RunArgs {
-  std::string robot;  ///< tcp:HOST:PORT or serial:DEVICE[@BAUD]
+  std::string robot;  ///< tcp:HOST:PORT, serial:DEVICE[@BAUD], can:..., udpcan:... (the board parses it)
   std::string map;    ///< the known map: any format maps::load_map reads
   double resolution_m = 0.1;  ///< metres per cell for maps without one (Moving AI, images; ARIA's raster)
   double start_x = 0, start_y = 0, start_heading_deg = 0;  ///< map-frame metres, degrees
@@ -94,12 +95,6 @@ int run_command(const RunArgs& args, const Platform& platform);
 /// Reads `--start` (x,y,heading or dock|home) and `--goal` (x,y, else a goal's name) into `a`.
 /// Empty on success, else the message (without the program's name). O(text).
 std::string parse_run_places(const std::string& start_text, const std::string& goal_text, RunArgs& a);
-/// The help texts of run's map options, shared by fastnav and fastnav-arm.
-inline constexpr const char* kRunResolutionHelp =
-    "metres per cell of a Moving AI map or an image, and ARIA's raster (default 0.1)";
-inline constexpr const char* kRunStartHelp =
-    "x,y,heading in the map frame (metres, metres, degrees), or dock|home: the ARIA map's dock or home";
-inline constexpr const char* kRunGoalHelp = "x,y in the map frame (metres), or the name of one of the ARIA map's goals";
 
 struct PlanArgs {
   std::string map;             ///< a map file (any format maps::load_map reads); empty with `figure`

@@ -6,4 +6,6 @@ maps::Loaded<maps::LoadedMap> load_known_map(const std::string& path, const maps
   return maps::load_text_map(path, options);
 }
 
+const char* known_map_help() { return "the known map: a Moving AI .map or an ARIA/MobileSim .map file"; }
+
 }  // namespace fastnav::cli

@@ -1,20 +1,13 @@
 #include "map_input.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 
 #include "fastnav/maps/core_grid.hpp"
+#include "text_numbers.hpp"
 
 namespace fastnav::cli {
 namespace {
-
-template <class T>
-bool parse_number(std::string_view s, T& v) {
-  const char* end = s.data() + s.size();
-  const auto [p, ec] = std::from_chars(s.data(), end, v);
-  return ec == std::errc{} && p == end;
-}
 
 std::string copy_into_grid(MapInput& out) {
   const maps::GridMap& g = out.map.grid;
