@@ -42,6 +42,7 @@ target_link_libraries(fastnav-arm PRIVATE fastnav::cli_robot fastnav_linux_board
 # simulator over TCP and a pty, with the host tool's own end-to-end checks. The simulator is a
 # host program: -DFASTNAV_ROBOT_SIM=<host build>/bin/fastnav-robot-sim.
 set(FASTNAV_ROBOT_SIM "" CACHE FILEPATH "fastnav-robot-sim built for this machine, for fastnav-arm's end-to-end tests")
+set(FASTNAV_HOST_TOOL "" CACHE FILEPATH "fastnav built for this machine (its bridge), for fastnav-arm's test over udpcan:")
 if(FASTNAV_BUILD_TESTS AND FASTNAV_ROBOT_SIM)
   find_package(Python3 REQUIRED COMPONENTS Interpreter)
   # check_probe.py runs one executable: a wrapper that starts fastnav-arm through the emulator.
@@ -62,6 +63,12 @@ if(FASTNAV_BUILD_TESTS AND FASTNAV_ROBOT_SIM)
   add_test(NAME "linux_arm (${_arch}): malformed robot addresses exit 2" COMMAND ${_check} bad-address)
   add_test(NAME "linux_arm (${_arch}): run drives fastnav-robot-sim round an unknown box over TCP" COMMAND ${_check} run-tcp)
   add_test(NAME "linux_arm (${_arch}): run drives fastnav-robot-sim round an unknown box over a pty" COMMAND ${_check} run-pty)
+  add_test(NAME "linux_arm (${_arch}): malformed --start and --goal exit 2, before connecting" COMMAND ${_check} run-bad-places)
+  add_test(NAME "linux_arm (${_arch}): can: and udpcan: robot addresses: malformed exit 2, a missing interface exits 1" COMMAND ${_check} can-address)
+  if(FASTNAV_HOST_TOOL)
+    add_test(NAME "linux_arm (${_arch}): probe --drive over --robot udpcan: through the host's bridge" COMMAND ${_check} can-tunnel ${FASTNAV_HOST_TOOL})
+    set_tests_properties("linux_arm (${_arch}): probe --drive over --robot udpcan: through the host's bridge" PROPERTIES TIMEOUT 400 RUN_SERIAL TRUE)
+  endif()
   set_tests_properties(
     "linux_arm (${_arch}): probe --drive against fastnav-robot-sim over TCP"
     "linux_arm (${_arch}): probe --drive against fastnav-robot-sim over a pty"

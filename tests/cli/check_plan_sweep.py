@@ -169,6 +169,10 @@ def plan_bad_input(fastnav, data):
         p = run(fastnav, "plan", *args)
         if p.returncode != 2:
             fail(f"plan {args}: expected exit 2", p)
+    for size in ("50x", "x40", "0x10", "10x-1", "50x40x3", "50 40", "99999999999x10", "fifty"):
+        p = run(fastnav, "plan", "--figure", "--figure-size", size)
+        if p.returncode != 2 or f"--figure-size expects WxH, got '{size}'" not in p.stderr:
+            fail(f"plan --figure-size {size!r}: expected exit 2 with the message", p)
 
 
 def plan_metres(fastnav, data):

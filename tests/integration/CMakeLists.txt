@@ -25,6 +25,9 @@ endif()
 add_test(NAME "run: fastnav run drives fastnav-robot-sim round an unknown box over TCP" COMMAND ${check_probe} run-tcp)
 add_test(NAME "run: fastnav run drives fastnav-robot-sim round an unknown box over a pty" COMMAND ${check_probe} run-pty)
 add_test(NAME "run: a bad --config is refused with the reason, before connecting" COMMAND ${check_probe} run-bad-config)
+add_test(NAME "run: malformed --start and --goal exit 2 naming them, before connecting" COMMAND ${check_probe} run-bad-places)
+add_test(NAME "probe: can: and udpcan: robot addresses: malformed exit 2, a missing interface exits 1" COMMAND ${check_probe} can-address)
+add_test(NAME "probe: --drive over --robot udpcan: through a bridge to fastnav-robot-sim" COMMAND ${check_probe} can-tunnel $<TARGET_FILE:fastnav>)
 
 # The maps a user already has (issue 12, item 7): every format app/maps reads, in its own frame.
 set(check_map_frames ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_map_frames.py

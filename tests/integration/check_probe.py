@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """`fastnav probe` against `fastnav-robot-sim`, over TCP loopback and over a real pty.
 
-usage: check_probe.py FASTNAV ROBOT_SIM CASE [MAP]
-  CASE: tcp, pty, refused, bad-address, missing-device, robot-sim-options, world-realtime MAP
+usage: check_probe.py FASTNAV ROBOT_SIM CASE [MAP | HOST_FASTNAV]
+  CASE: tcp, pty, refused, bad-address, missing-device, robot-sim-options, world-realtime MAP,
+        run-bad-config, run-bad-places, run-tcp, run-pty, can-address,
+        can-tunnel HOST_FASTNAV (FASTNAV probe --drive over udpcan through HOST_FASTNAV's bridge)
 """
 import json
 import math
@@ -174,11 +176,63 @@ def main():
                                capture_output=True, text=True, timeout=30)
             if p.returncode != 2 or "--config" not in p.stderr:
                 fail("a missing --config file must exit 2", p)
+    elif case == "run-bad-places":
+        # Malformed places are refused before any connection is tried (the address refuses anyway).
+        with tempfile.TemporaryDirectory() as d:
+            known = os.path.join(d, "known.map")
+            write_map(known, 20, 20, [])
+            for start, goal, words in (("1,2", "1.5,1.5", "--start"), ("1,2,x", "1.5,1.5", "--start"),
+                                       ("1,2,3,4", "1.5,1.5", "--start"), ("1e999,0.5,0", "1.5,1.5", "--start"),
+                                       ("nan,0.5,0", "1.5,1.5", "--start"), (",0.5,0", "1.5,1.5", "--start"),
+                                       ("0.5,0.5,0", "", "--goal")):
+                p = subprocess.run([fastnav, "run", "--robot", "tcp:127.0.0.1:1", "--map", known, "--start", start,
+                                    "--goal", goal], capture_output=True, text=True, timeout=30)
+                if p.returncode != 2 or words not in p.stderr or "refused" in p.stderr.lower():
+                    fail(f"run --start {start!r} --goal {goal!r} must exit 2 naming {words} before connecting", p)
+    elif case == "can-address":
+        # can: and udpcan: are robot addresses: malformed ones exit 2, a missing bus exits 1 with the reason.
+        for bad, why in (("can:", "missing interface"), ("udpcan:1", "udpcan"), ("can:vcan0:0x600", "can:vcan0:0x600")):
+            p = probe(fastnav, bad)
+            if p.returncode != 2 or why not in p.stderr:
+                fail(f"a malformed CAN address {bad!r} must exit 2 naming {why!r}", p)
+        p = probe(fastnav, "can:fastnav9", "--connect-timeout", "1")
+        if p.returncode != 1 or "can" not in p.stderr.lower():
+            fail("a CAN interface that is not there must exit 1 with the reason", p)
+        print(p.stderr.strip())
+    elif case == "can-tunnel":
+        check_can_tunnel(fastnav, robot_sim, sys.argv[4])
     elif case in ("run-tcp", "run-pty"):
         check_run(fastnav, robot_sim, case[4:])
     else:
         fail(f"unknown case {case}")
     print("ok")
+
+
+def check_can_tunnel(fastnav, robot_sim, host_fastnav):
+    """FASTNAV probe --robot udpcan:... (ISO-TP over the UDP stand-in for vcan), through the host
+    tool's bridge to fastnav-robot-sim over TCP: the robot link of a Pioneer behind a CAN bus."""
+    from check_bridge import free_udp_ports  # beside this file
+
+    sim = RobotSim(robot_sim, "--tcp", "127.0.0.1:0")
+    bridge = None
+    try:
+        port = re.search(r"tcp 127\.0\.0\.1:(\d+)", sim.line).group(1)
+        u1, u2 = free_udp_ports(2)
+        bridge = subprocess.Popen([host_fastnav, "bridge", "--a", f"tcp:127.0.0.1:{port}", "--b",
+                                   f"udpcan:{u1}:{u2}:0x601:0x600"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                                  text=True)
+        time.sleep(1.0)
+        if bridge.poll() is not None:
+            fail("the bridge did not start", bridge)
+        p = probe(fastnav, f"udpcan:{u2}:{u1}", "--seconds", "2", "--drive", "--json")
+        check_drive(p, "udpcan")
+        if "CAN frames in" not in json.loads(p.stdout).get("link", ""):
+            fail("the probe's diagnostics must carry the CAN link's counters", p)
+    finally:
+        if bridge is not None and bridge.poll() is None:
+            bridge.terminate()
+            bridge.wait(timeout=15)
+        sim.stop()
 
 
 def write_map(path, width, height, boxes):
