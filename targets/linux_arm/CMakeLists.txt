@@ -34,7 +34,9 @@ if(NOT TARGET fastnav::cli_robot)
   fastnav_add_cli_robot(MAP_READER known_map_text.cpp MAPS fastnav_maps_text)
 endif()
 
-add_subdirectory(${PROJECT_SOURCE_DIR}/targets/linux_board ${CMAKE_BINARY_DIR}/targets/linux_board)
+if(NOT TARGET fastnav_linux_board)  # one board, whichever Linux root comes first
+  add_subdirectory(${PROJECT_SOURCE_DIR}/targets/linux_board ${CMAKE_BINARY_DIR}/targets/linux_board)
+endif()
 add_executable(fastnav-arm main.cpp)
 target_link_libraries(fastnav-arm PRIVATE fastnav::cli_robot fastnav_linux_board fastnav_warnings)
 

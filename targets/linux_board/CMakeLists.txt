@@ -2,9 +2,6 @@
 # linux_arm's fastnav-arm): the clock, the robot links (serial, TCP, CAN through ISO-TP) to a
 # Pioneer with the parameters the user chose, the telemetry sinks, and the host bridge's
 # tools, as the tool's cli::Platform (board.hpp). Built once, from the hal backends.
-if(TARGET fastnav_linux_board)
-  return()
-endif()
 add_library(fastnav_linux_board STATIC
   board.cpp
   pioneer_robot.cpp
