@@ -19,7 +19,7 @@
 #include "fastnav/bridge/telemetry_publisher.hpp"
 #include "fastnav/cli/cli.hpp"
 #include "fastnav/host_sim/simulated_base.hpp"
-#include "fastnav/host_sim/world.hpp"
+#include "fastnav/host_sim/model/world.hpp"
 #include "fastnav/pioneer/pioneer_base.hpp"
 #include "fastnav/pioneer/robot_table.hpp"
 #include "pioneer_robot.hpp"

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "fastnav/host_sim/world.hpp"
+#include "fastnav/host_sim/model/world.hpp"
 #include "fastnav/pioneer/param_choice.hpp"
 #include "fastnav/pioneer/robot_table.hpp"
 #include "options.hpp"

@@ -3,7 +3,7 @@
 // real-time factor) and the robot emulator serviced on a TCP client or a pty.
 #include <csignal>
 
-#include "fastnav/host_sim/pioneer_model.hpp"
+#include "fastnav/host_sim/model/pioneer_model.hpp"
 #include "fastnav/host_sim/robot_emulator.hpp"
 #include "fastnav/posix/pty_endpoint.hpp"
 #include "fastnav/posix/tcp_listener.hpp"

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "fastnav/host_sim/world.hpp"
+#include "fastnav/host_sim/model/world.hpp"
 #include "fastnav/maps/load.hpp"
 
 namespace fastnav::robot_sim {

@@ -6,9 +6,9 @@
 #include <cstring>
 #include <memory>
 
-#include "fastnav/host_sim/pioneer_model.hpp"
+#include "fastnav/host_sim/model/pioneer_model.hpp"
 #include "fastnav/host_sim/robot_emulator.hpp"
-#include "fastnav/host_sim/world.hpp"
+#include "fastnav/host_sim/model/world.hpp"
 #include "fastnav/pioneer/packet.hpp"
 #include "fastnav/pioneer/session.hpp"
 #include "fastnav_test/sim_wire.hpp"

@@ -7,7 +7,7 @@
 
 #include "fastnav/hal/forwarding_base.hpp"
 #include "fastnav/host_sim/simulated_base.hpp"
-#include "fastnav/host_sim/world.hpp"
+#include "fastnav/host_sim/model/world.hpp"
 #include "fastnav/navigator/navigator.hpp"
 #include "fastnav/pioneer/robot_table.hpp"
 

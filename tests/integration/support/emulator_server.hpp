@@ -9,9 +9,9 @@
 #include <string>
 #include <thread>
 
-#include "fastnav/host_sim/pioneer_model.hpp"
+#include "fastnav/host_sim/model/pioneer_model.hpp"
 #include "fastnav/host_sim/robot_emulator.hpp"
-#include "fastnav/host_sim/world.hpp"
+#include "fastnav/host_sim/model/world.hpp"
 #include "fastnav/posix/pty_endpoint.hpp"
 #include "fastnav/posix/tcp_listener.hpp"
 

@@ -3,7 +3,7 @@
 #include <cstdint>
 
 #include "fastnav/core/geometry.hpp"
-#include "fastnav/host_sim/world.hpp"
+#include "fastnav/host_sim/model/world.hpp"
 
 namespace fastnav::scenarios {
 

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "fastnav/core/geometry.hpp"
-#include "fastnav/host_sim/world.hpp"
+#include "fastnav/host_sim/model/world.hpp"
 #include "fastnav/scenarios/box.hpp"
 
 namespace fastnav::scenarios {

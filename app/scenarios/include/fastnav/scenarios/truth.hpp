@@ -6,7 +6,7 @@
 
 #include "fastnav/core/geometry.hpp"
 #include "fastnav/core/planner.hpp"
-#include "fastnav/host_sim/world.hpp"
+#include "fastnav/host_sim/model/world.hpp"
 
 namespace fastnav::scenarios {
 

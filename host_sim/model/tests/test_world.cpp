@@ -1,6 +1,6 @@
 #include <catch2/catch.hpp>
 
-#include "fastnav/host_sim/world.hpp"
+#include "fastnav/host_sim/model/world.hpp"
 
 using namespace fastnav;
 using host_sim::World;

@@ -10,9 +10,9 @@
 #include "fastnav/core/geometry.hpp"
 #include "fastnav/core/robot.hpp"
 #include "fastnav/core/sonar.hpp"
-#include "fastnav/hal/time.hpp"
-#include "fastnav/host_sim/sonar_ring.hpp"
-#include "fastnav/host_sim/world.hpp"
+#include "fastnav/host_sim/model/sim_time.hpp"
+#include "fastnav/host_sim/model/sonar_ring.hpp"
+#include "fastnav/host_sim/model/world.hpp"
 
 namespace fastnav::host_sim {
 
@@ -42,7 +42,7 @@ struct ModelParams {
   float battery_v = 12.5F;
   bool motors_enabled = false;  ///< the power-on state; ENABLE 1 turns them on
   core::SonarParams sonar{};
-  hal::Micros sonar_cycle_us = 40 * hal::kMicrosPerMilli;
+  Micros sonar_cycle_us = 40 * kMicrosPerMilli;
   std::uint64_t seed = 1;
 };
 
@@ -90,7 +90,7 @@ class PioneerModel {
   void set_rot_decel(float a_radps2) noexcept;
   void set_bump_stall(BumpStall mode) noexcept { bump_stall_ = mode; }
   void set_sonar_enabled(bool on) noexcept { sonar_.set_enabled(on); }
-  void set_sonar_cycle_us(hal::Micros cycle_us) noexcept { sonar_.set_cycle_us(cycle_us); }
+  void set_sonar_cycle_us(Micros cycle_us) noexcept { sonar_.set_cycle_us(cycle_us); }
   void set_battery_v(float volts) noexcept { battery_v_ = volts; }
   /// Puts the robot somewhere else in the world (a test or a scenario), velocities zeroed.
   void teleport(const core::Pose2& true_pose) noexcept;
@@ -99,15 +99,15 @@ class PioneerModel {
   /// Advances by `dt_us` (> 0): ramps the velocities, moves unless that would overlap a lethal
   /// cell (then stalls in contact), integrates odometry, fires the sonars that come due.
   /// O(footprint cells x 8 + sonar firings); allocates nothing.
-  void step(hal::Micros dt_us) noexcept;
+  void step(Micros dt_us) noexcept;
   /// Steps in fixed substeps of `substep_us` while a whole substep fits before `t_us`.
   /// Deterministic: the same t sequence gives the same steps. O(steps).
-  void advance_to(hal::Micros t_us, hal::Micros substep_us = 10 * hal::kMicrosPerMilli) noexcept;
+  void advance_to(Micros t_us, Micros substep_us = 10 * kMicrosPerMilli) noexcept;
   /// Takes the sonar readings since the last call (see SonarRing::take).
   std::size_t take_sonar(std::span<SonarShot> out) noexcept { return sonar_.take(out); }
 
   // --- State (each O(1)) ---
-  hal::Micros time_us() const noexcept { return time_us_; }
+  Micros time_us() const noexcept { return time_us_; }
   const core::Pose2& true_pose() const noexcept { return truth_; }
   /// Odometry: the wheels' integral since the last reset (heading wrapped to [-pi, pi)).
   const core::Pose2& odometry() const noexcept { return odometry_; }
@@ -130,7 +130,7 @@ class PioneerModel {
   bool motors_enabled() const noexcept { return motors_enabled_; }
   bool emergency_stopped() const noexcept { return estopped_; }
   bool sonar_enabled() const noexcept { return sonar_.enabled(); }
-  hal::Micros sonar_cycle_us() const noexcept { return sonar_.cycle_us(); }
+  Micros sonar_cycle_us() const noexcept { return sonar_.cycle_us(); }
   float battery_v() const noexcept { return battery_v_; }
   BumpStall bump_stall() const noexcept { return bump_stall_; }
   float max_speed_mps() const noexcept { return max_v_; }
@@ -156,7 +156,7 @@ class PioneerModel {
   ModelParams params_;
   SonarRing sonar_;
   core::Random odometry_rng_;
-  hal::Micros time_us_ = 0;
+  Micros time_us_ = 0;
   core::Pose2 truth_{};
   core::Pose2 odometry_{};
   core::Pose2 odometry_origin_{};

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <memory>
 
+#include "fastnav/core/disc_contact.hpp"
 #include "fastnav/core/geometry.hpp"
 #include "fastnav/core/grid.hpp"
 
@@ -14,10 +15,7 @@ inline constexpr std::int32_t kMaxWorldSide = 1024;
 using WorldGrid = core::Grid<kMaxWorldSide, kMaxWorldSide>;
 
 /// The nearest obstacle to a footprint, if any cell overlaps it.
-struct Contact {
-  bool hit = false;                        ///< some lethal cell (or the outside) overlaps
-  core::Vec2 nearest = core::Vec2::Zero();  ///< nearest point of the nearest overlapping cell
-};
+using Contact = core::DiscContact;
 
 class World {
  public:
@@ -44,9 +42,11 @@ class World {
   bool contains(const core::Vec2& p) const noexcept;
 
   /// Whether a disc of `radius_m` at `centre` overlaps a lethal cell or leaves the grid (the
-  /// outside counts as lethal), and where the nearest such cell is. O((2 r / resolution)^2):
-  /// 36 cells for the 250 mm robot at 10 cm. Allocates nothing.
-  Contact disc_contact(const core::Vec2& centre, float radius_m) const noexcept;
+  /// outside counts as lethal), and where the nearest such cell is (core::disc_contact).
+  /// O((2 r / resolution)^2): 36 cells for the 250 mm robot at 10 cm. Allocates nothing.
+  Contact disc_contact(const core::Vec2& centre, float radius_m) const noexcept {
+    return core::disc_contact(view(), frame_, centre, radius_m);
+  }
   bool disc_free(const core::Vec2& centre, float radius_m) const noexcept { return !disc_contact(centre, radius_m).hit; }
 
  private:

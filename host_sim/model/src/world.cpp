@@ -1,8 +1,7 @@
-#include "fastnav/host_sim/world.hpp"
+#include "fastnav/host_sim/model/world.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace fastnav::host_sim {
 
@@ -52,32 +51,6 @@ bool World::contains(const core::Vec2& p) const noexcept {
   const core::Vec2 q = p - frame_.origin_m;
   const core::Vec2 s = size_m();
   return q.x() >= 0.0F && q.y() >= 0.0F && q.x() < s.x() && q.y() < s.y();
-}
-
-Contact World::disc_contact(const core::Vec2& centre, float radius_m) const noexcept {
-  if (!centre.allFinite() || !(radius_m >= 0.0F)) return {true, centre};
-  const core::GridView v = view();
-  const float res = frame_.resolution_m;
-  const core::CellXY lo = frame_.cell_of(centre - core::Vec2{radius_m, radius_m});
-  const core::CellXY hi = frame_.cell_of(centre + core::Vec2{radius_m, radius_m});
-  // Far outside the map the box would be huge: one cell of it outside is enough to know.
-  if (lo.x < -1 || lo.y < -1 || hi.x > v.width || hi.y > v.height) return {true, centre};
-  Contact best;
-  float best_d2 = std::numeric_limits<float>::max();
-  const float r2 = radius_m * radius_m;
-  for (std::int32_t y = lo.y; y <= hi.y; ++y) {
-    for (std::int32_t x = lo.x; x <= hi.x; ++x) {
-      if (v.at({x, y}) != core::cost::lethal) continue;
-      const core::Vec2 corner = frame_.origin_m + res * core::Vec2{static_cast<float>(x), static_cast<float>(y)};
-      const core::Vec2 nearest = centre.cwiseMax(corner).cwiseMin(corner + core::Vec2{res, res});
-      const float d2 = (nearest - centre).squaredNorm();
-      if (d2 < r2 && d2 < best_d2) {
-        best_d2 = d2;
-        best = {true, nearest};
-      }
-    }
-  }
-  return best;
 }
 
 }  // namespace fastnav::host_sim

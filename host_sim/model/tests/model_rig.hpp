@@ -1,12 +1,12 @@
 #pragma once
 // Shared set-up for the model tests: the built-in room and a model with its motors on.
-#include "fastnav/host_sim/pioneer_model.hpp"
-#include "fastnav/host_sim/world.hpp"
+#include "fastnav/host_sim/model/pioneer_model.hpp"
+#include "fastnav/host_sim/model/world.hpp"
 #include "fastnav/pioneer/robot_table.hpp"
 
 namespace fastnav::host_sim::test {
 
-inline constexpr hal::Micros kStep = 10 * hal::kMicrosPerMilli;
+inline constexpr Micros kStep = 10 * kMicrosPerMilli;
 
 /// The Pioneer 2DX of the robot table.
 inline ModelParams p2dx_params() { return model_params_for(pioneer::pioneer_2dx().robot); }

@@ -56,7 +56,7 @@ TEST_CASE("sonar: one firing every SONARCYCLE - in ring order - collected until 
   REQUIRE(m.take_sonar(shots) == 3);
   CHECK(shots[0].number == 2);
   CHECK(shots[2].number == 4);
-  m.set_sonar_cycle_us(20 * hal::kMicrosPerMilli);  // SONARCYCLE 20
+  m.set_sonar_cycle_us(20 * kMicrosPerMilli);  // SONARCYCLE 20
   run_for(m, 0.1F);
   CHECK(m.take_sonar(shots) == 5);
   // A sonar fired twice before the take appears once, with its newer reading.

@@ -4,7 +4,7 @@
 // shared/pioneer/aria-client-amrisim-robot.hexlog).
 #include <span>
 
-#include "fastnav/host_sim/pioneer_model.hpp"
+#include "fastnav/host_sim/model/pioneer_model.hpp"
 #include "fastnav/pioneer/robot_params.hpp"
 #include "fastnav/pioneer/sip.hpp"
 

@@ -1,4 +1,4 @@
-#include "fastnav/host_sim/pioneer_model.hpp"
+#include "fastnav/host_sim/model/pioneer_model.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -147,7 +147,7 @@ float PioneerModel::rotation_demand(float dt_s) const noexcept {
   return std::copysign(magnitude, error);
 }
 
-void PioneerModel::step(hal::Micros dt_us) noexcept {
+void PioneerModel::step(Micros dt_us) noexcept {
   if (dt_us <= 0) return;
   time_us_ += dt_us;
   const float dt_s = static_cast<float>(dt_us) * kMicrosToSeconds;
@@ -166,7 +166,7 @@ void PioneerModel::step(hal::Micros dt_us) noexcept {
   sonar_.advance(dt_us, *world_, truth_);
 }
 
-void PioneerModel::advance_to(hal::Micros t_us, hal::Micros substep_us) noexcept {
+void PioneerModel::advance_to(Micros t_us, Micros substep_us) noexcept {
   if (substep_us <= 0) return;
   while (time_us_ + substep_us <= t_us) step(substep_us);
 }

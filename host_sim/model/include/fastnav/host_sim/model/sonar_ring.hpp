@@ -13,8 +13,8 @@
 #include "fastnav/core/random.hpp"
 #include "fastnav/core/robot.hpp"
 #include "fastnav/core/sonar.hpp"
-#include "fastnav/hal/time.hpp"
-#include "fastnav/host_sim/world.hpp"
+#include "fastnav/host_sim/model/sim_time.hpp"
+#include "fastnav/host_sim/model/world.hpp"
 
 namespace fastnav::host_sim {
 
@@ -36,13 +36,13 @@ class SonarRing {
   void set_enabled(bool on) noexcept { enabled_ = on; }
   bool enabled() const noexcept { return enabled_; }
   /// Sets the time between two firings (SONARCYCLE); values below 1 ms become 1 ms.
-  void set_cycle_us(hal::Micros cycle_us) noexcept { cycle_us_ = cycle_us < 1000 ? 1000 : cycle_us; }
-  hal::Micros cycle_us() const noexcept { return cycle_us_; }
+  void set_cycle_us(Micros cycle_us) noexcept { cycle_us_ = cycle_us < 1000 ? 1000 : cycle_us; }
+  Micros cycle_us() const noexcept { return cycle_us_; }
   const core::SonarParams& params() const noexcept { return params_; }
 
   /// Lets `dt_us` pass with the robot at `robot` in `world`, firing the sonars that come due
   /// (one per bank and cycle). O(firings x cast_sonar); allocates nothing.
-  void advance(hal::Micros dt_us, const World& world, const core::Pose2& robot) noexcept;
+  void advance(Micros dt_us, const World& world, const core::Pose2& robot) noexcept;
 
   /// Copies out the readings taken since the last take, oldest first (a sonar fired twice
   /// meanwhile appears once, with its newest reading), and forgets them. Returns how many were
@@ -59,8 +59,8 @@ class SonarRing {
   core::Random rng_;              ///< the first bank's noise
   core::Random other_banks_rng_;  ///< every other bank's
   bool enabled_ = true;
-  hal::Micros cycle_us_ = 40 * hal::kMicrosPerMilli;
-  hal::Micros since_fire_us_ = 0;
+  Micros cycle_us_ = 40 * kMicrosPerMilli;
+  Micros since_fire_us_ = 0;
   std::uint8_t next_ = 0;  ///< position within every bank
   std::uint64_t shots_ = 0;  ///< firing counter: orders the pending readings
   std::array<core::SonarReading, kRingSonars> latest_{};

@@ -11,7 +11,7 @@
 
 #include "fastnav/hal/byte_stream.hpp"
 #include "fastnav/hal/time.hpp"
-#include "fastnav/host_sim/pioneer_model.hpp"
+#include "fastnav/host_sim/model/pioneer_model.hpp"
 #include "fastnav/pioneer/packet.hpp"
 #include "fastnav/pioneer/robot_table.hpp"
 

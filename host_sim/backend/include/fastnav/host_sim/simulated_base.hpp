@@ -9,9 +9,9 @@
 #include <string>
 
 #include "fastnav/hal/robot_base.hpp"
-#include "fastnav/host_sim/pioneer_model.hpp"
+#include "fastnav/host_sim/model/pioneer_model.hpp"
+#include "fastnav/host_sim/model/world.hpp"
 #include "fastnav/host_sim/sim_clock.hpp"
-#include "fastnav/host_sim/world.hpp"
 #include "fastnav/pioneer/odometry.hpp"
 #include "fastnav/pioneer/robot_table.hpp"
 

@@ -1,11 +1,11 @@
-#include "fastnav/host_sim/sonar_ring.hpp"
+#include "fastnav/host_sim/model/sonar_ring.hpp"
 
 namespace fastnav::host_sim {
 
 SonarRing::SonarRing(const core::SonarRing& ring, const core::SonarParams& params, std::uint64_t seed) noexcept
     : ring_(ring), params_(params), rng_(seed), other_banks_rng_(seed ^ 0x72656172ULL) {}
 
-void SonarRing::advance(hal::Micros dt_us, const World& world, const core::Pose2& robot) noexcept {
+void SonarRing::advance(Micros dt_us, const World& world, const core::Pose2& robot) noexcept {
   if (!enabled_ || dt_us <= 0) return;
   since_fire_us_ += dt_us;
   while (since_fire_us_ >= cycle_us_) {
