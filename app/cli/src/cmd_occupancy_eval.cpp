@@ -75,7 +75,7 @@ int occupancy_eval_command(const OccupancyEvalArgs& args, const Platform& platfo
   const Route w = make_route(args.world);
   scenarios::Scenario scenario = args.world == "office" ? scenarios::two_room_office() : scenarios::paper_room(2);
   const core::GridFrame frame = scenario.frame;
-  host_sim::WorldGrid* truth = &scenario.world.grid();
+  scenarios::MapGrid* truth = scenario.world.get();
   const scenarios::KnownMap* known = scenario.known.get();
   const std::int32_t width = known->width(), height = known->height();
   auto occupancy = std::make_unique<core::OccupancyGrid<kMaxSide, kMaxSide>>();

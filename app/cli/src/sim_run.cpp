@@ -33,7 +33,7 @@ SimOutcome run_scenario(const Platform& platform, const scenarios::Scenario& sce
                         std::unique_ptr<nav::Navigator>* keep) {
   SimOutcome out;
   out.profile = options.profile.name;
-  const core::GridView world = scenario.world.view();
+  const core::GridView world = scenario.world->view();
   std::unique_ptr<SimulatedRobot> robot =
       platform.open_simulator ? platform.open_simulator(world, scenario.frame, scenario.start, options.seed) : nullptr;
   if (!robot) {

@@ -83,7 +83,7 @@ std::string check(const RunPicture& picture) {
 Image rasterize(const RunPicture& picture) {
   if (!check(picture).empty()) return {};
   const scenarios::Scenario& s = *picture.scenario;
-  const core::GridView known = s.known->view(), truth = s.world.view();
+  const core::GridView known = s.known->view(), truth = s.world->view();
   const Mapper m{s.frame, known.height, picture.scale};
   const PixelSize size = picture_size(picture);
   Image img(size.width, size.height, palette::free_space);

@@ -104,7 +104,7 @@ Scenario docked_scenario(std::uint64_t seed) {
     detail::Layout trial = l;
     for (const Box& w : start_walls) trial.walls.push_back(w);
     const std::unique_ptr<KnownMap> known = detail::draw_known(trial, frame);
-    const host_sim::World truth = detail::truth_of(*known, start_boxes, frame);
+    const detail::Truth truth = detail::truth_of(*known, start_boxes, frame);
     if (!truth.disc_free(centre, radius + kStartMarginM)) continue;
     l = trial;
     l.unknown = start_boxes;
@@ -115,7 +115,7 @@ Scenario docked_scenario(std::uint64_t seed) {
 
   const std::unique_ptr<KnownMap> known = detail::draw_known(l, frame);
   if (p.walled_off) l.unknown.push_back(p.closing);
-  host_sim::World truth = detail::truth_of(*known, l.unknown, frame);
+  detail::Truth truth = detail::truth_of(*known, l.unknown, frame);
   l.goal = detail::draw_point(d, truth, p.goal_region, &l.start.position);
   TruthPlanner planner;
   detail::add_boxes(d, p, truth, planner, known->width(), known->height(), radius + 0.5F);

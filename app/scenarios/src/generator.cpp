@@ -116,8 +116,8 @@ Plan office_plan(Draw& d, bool walled_off) {
   return p;
 }
 
-bool box_is_free(const host_sim::World& truth, const Box& b) {
-  const CellRange r = cells_of(b, truth.frame());
+bool box_is_free(const Truth& truth, const Box& b) {
+  const CellRange r = cells_of(b, truth.frame);
   for (std::int32_t y = r.lo.y; y <= r.hi.y; ++y)
     for (std::int32_t x = r.lo.x; x <= r.hi.x; ++x)
       if (truth.view().at({x, y}) != core::cost::free_space) return false;
@@ -126,7 +126,7 @@ bool box_is_free(const host_sim::World& truth, const Box& b) {
 
 /// A cell centre in `region` with clearance in `truth`, at least kMinSeparationM from `away`
 /// (when given). Falls back to the region's middle if nothing fits (never seen in practice).
-core::Vec2 draw_point(Draw& d, const host_sim::World& truth, const Region& region, const core::Vec2* away) {
+core::Vec2 draw_point(Draw& d, const Truth& truth, const Region& region, const core::Vec2* away) {
   for (int i = 0; i < kPointAttempts; ++i) {
     const core::Vec2 p = centre_of_cell(d.between(region.x0, region.x1 - 1), d.between(region.y0, region.y1 - 1));
     if (!truth.disc_free(p, kClearanceM)) continue;
@@ -154,7 +154,7 @@ Box draw_box(Draw& d, const core::Vec2& start, const core::Vec2& goal, std::int3
 }
 
 
-void add_boxes(Draw& d, Plan& p, host_sim::World& truth, TruthPlanner& planner, std::int32_t width, std::int32_t height,
+void add_boxes(Draw& d, Plan& p, Truth& truth, TruthPlanner& planner, std::int32_t width, std::int32_t height,
                float start_box_clearance_m) {
   Layout& l = p.layout;
   const core::GridFrame frame = frame_10cm();
@@ -169,7 +169,7 @@ void add_boxes(Draw& d, Plan& p, host_sim::World& truth, TruthPlanner& planner, 
   for (int attempt = 0; attempt < kBoxAttempts && static_cast<std::int32_t>(l.unknown.size()) < wanted; ++attempt) {
     const Box b = draw_box(d, l.start.position, l.goal, width, height);
     if (!box_is_free(truth, b)) continue;
-    paint(truth.grid(), frame, b, core::cost::lethal);
+    paint(*truth.grid, frame, b, core::cost::lethal);
     const bool start_clear = start_box_clearance_m > 0.0F ? distance_to(b, l.start.position) >= start_box_clearance_m
                                                           : truth.disc_free(l.start.position, kClearanceM);
     const bool clear = start_clear && truth.disc_free(l.goal, kClearanceM);
@@ -182,7 +182,7 @@ void add_boxes(Draw& d, Plan& p, host_sim::World& truth, TruthPlanner& planner, 
     if (clear && keeps_way) {
       l.unknown.push_back(b);
     } else {
-      paint(truth.grid(), frame, b, core::cost::free_space);
+      paint(*truth.grid, frame, b, core::cost::free_space);
     }
   }
 }

@@ -49,11 +49,11 @@ Plan room_plan(Draw& d, bool walled_off);
 Plan office_plan(Draw& d, bool walled_off);
 
 /// Whether every cell under `b` is free in `truth`.
-bool box_is_free(const host_sim::World& truth, const Box& b);
+bool box_is_free(const Truth& truth, const Box& b);
 
 /// A cell centre in `region` with clearance in `truth`, at least kMinSeparationM from `away`
 /// (when given). Falls back to the region's middle if nothing fits (never seen in practice).
-core::Vec2 draw_point(Draw& d, const host_sim::World& truth, const Region& region, const core::Vec2* away);
+core::Vec2 draw_point(Draw& d, const Truth& truth, const Region& region, const core::Vec2* away);
 
 /// A box of 3-8 cells a side: half of them near the straight line start->goal, where the
 /// robot will meet them, the rest anywhere.
@@ -64,7 +64,7 @@ Box draw_box(Draw& d, const core::Vec2& start, const core::Vec2& goal, std::int3
 /// kPassableRadiusM except within kNearEndpointM of the start and goal. Clear: kClearanceM of
 /// free truth round both; with `start_box_clearance_m` > 0 the start (which may stand by a
 /// wall) only needs each box that far away.
-void add_boxes(Draw& d, Plan& p, host_sim::World& truth, TruthPlanner& planner, std::int32_t width, std::int32_t height,
+void add_boxes(Draw& d, Plan& p, Truth& truth, TruthPlanner& planner, std::int32_t width, std::int32_t height,
                float start_box_clearance_m = 0.0F);
 
 }  // namespace fastnav::scenarios::detail

@@ -3,17 +3,16 @@
 namespace fastnav::scenarios::detail {
 
 std::unique_ptr<KnownMap> draw_known(const Layout& layout, const core::GridFrame& frame) {
-  const host_sim::World room = host_sim::World::room(layout.width_m, layout.height_m, frame.resolution_m);
-  auto known = std::make_unique<KnownMap>(room.grid());
+  std::unique_ptr<KnownMap> known = closed_room(layout.width_m, layout.height_m, frame);
   for (const Box& b : layout.walls) paint(*known, frame, b, core::cost::lethal);
   for (const Box& b : layout.openings) paint(*known, frame, b, core::cost::free_space);
   return known;
 }
 
-host_sim::World truth_of(const KnownMap& known, const std::vector<Box>& boxes, const core::GridFrame& frame) {
-  auto truth = std::make_unique<host_sim::WorldGrid>(known);
+Truth truth_of(const KnownMap& known, const std::vector<Box>& boxes, const core::GridFrame& frame) {
+  auto truth = std::make_unique<MapGrid>(known);
   for (const Box& b : boxes) paint(*truth, frame, b, core::cost::lethal);
-  return host_sim::World(std::move(truth), frame);
+  return Truth{std::move(truth), frame};
 }
 
 Scenario assemble(Layout layout, TruthPlanner& planner) {
@@ -21,11 +20,11 @@ Scenario assemble(Layout layout, TruthPlanner& planner) {
   s.frame = frame_10cm();
   s.name = std::move(layout.name);
   s.known = draw_known(layout, s.frame);
-  s.world = truth_of(*s.known, layout.unknown, s.frame);
+  s.world = truth_of(*s.known, layout.unknown, s.frame).grid;
   s.start = layout.start;
   s.goal = layout.goal;
   s.unknown_obstacles = std::move(layout.unknown);
-  const TruthPath truth = planner.plan(s.world.view(), s.frame, s.start.position, s.goal);
+  const TruthPath truth = planner.plan(s.world->view(), s.frame, s.start.position, s.goal);
   s.goal_reachable_in_truth = truth.reachable;
   s.truth_path_length_m = truth.length_m;
   return s;

@@ -1,8 +1,10 @@
 #pragma once
 // Internal: a scenario described as boxes, and its assembly into grids plus the truth check.
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "fastnav/core/disc_contact.hpp"
 #include "fastnav/scenarios/scenario.hpp"
 #include "fastnav/scenarios/truth.hpp"
 
@@ -25,8 +27,17 @@ inline core::GridFrame frame_10cm() noexcept { return core::GridFrame{kCellM, co
 /// The outer ring, then the walls, then the openings. O(cells).
 std::unique_ptr<KnownMap> draw_known(const Layout& layout, const core::GridFrame& frame);
 
+/// The truth while a scenario is drawn: its grid and frame.
+struct Truth {
+  std::unique_ptr<MapGrid> grid;
+  core::GridFrame frame;
+  core::GridView view() const noexcept { return grid->view(); }
+  /// No lethal cell (nor the outside) within `radius_m` of `p` (core::disc_free). O((r / res)^2).
+  bool disc_free(const core::Vec2& p, float radius_m) const noexcept { return core::disc_free(view(), frame, p, radius_m); }
+};
+
 /// A copy of `known` with `boxes` painted lethal. O(cells).
-host_sim::World truth_of(const KnownMap& known, const std::vector<Box>& boxes, const core::GridFrame& frame);
+Truth truth_of(const KnownMap& known, const std::vector<Box>& boxes, const core::GridFrame& frame);
 
 /// Grids and the truth check for a layout.
 Scenario assemble(Layout layout, TruthPlanner& planner);

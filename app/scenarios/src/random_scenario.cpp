@@ -12,7 +12,7 @@ Scenario random_scenario(std::uint64_t seed) {
   const core::GridFrame frame = detail::frame_10cm();
   const std::unique_ptr<KnownMap> known = detail::draw_known(l, frame);
   if (p.walled_off) l.unknown.push_back(p.closing);
-  host_sim::World truth = detail::truth_of(*known, l.unknown, frame);
+  detail::Truth truth = detail::truth_of(*known, l.unknown, frame);
 
   l.start.position = detail::draw_point(d, truth, p.start_region, nullptr);
   l.start.heading = core::wrap_angle(core::deg_to_rad(static_cast<float>(d.between(0, 359))));

@@ -5,7 +5,7 @@
 
 namespace fastnav::scenarios {
 
-void inflate(const core::GridView& in, const core::GridFrame& frame, float radius_m, host_sim::WorldGrid& out) noexcept {
+void inflate(const core::GridView& in, const core::GridFrame& frame, float radius_m, MapGrid& out) noexcept {
   out.resize(in.width, in.height, core::cost::free_space);
   const float r_cells = radius_m > 0.0F ? radius_m / frame.resolution_m : 0.0F;
   const auto reach = static_cast<std::int32_t>(std::floor(r_cells));
@@ -29,9 +29,9 @@ void inflate(const core::GridView& in, const core::GridFrame& frame, float radiu
 }
 
 struct TruthPlanner::Storage {
-  core::FastAStar<host_sim::kMaxWorldSide, host_sim::kMaxWorldSide> planner;
-  host_sim::WorldGrid inflated;
-  host_sim::WorldGrid wide;  ///< plan_with_margin's grid inflated by the margin
+  core::FastAStar<kMaxMapSide, kMaxMapSide> planner;
+  MapGrid inflated;
+  MapGrid wide;  ///< plan_with_margin's grid inflated by the margin
   // Long enough for any path a scenario has; a longer one still reports that it exists.
   std::vector<core::CellXY> path = std::vector<core::CellXY>(1U << 18);
 };
@@ -66,7 +66,7 @@ TruthPath TruthPlanner::plan_with_margin(const core::GridView& world, const core
                                          float margin_radius_m, float near_m) {
   inflate(world, frame, margin_radius_m, storage_->wide);
   inflate(world, frame, radius_m, storage_->inflated);
-  host_sim::WorldGrid& grid = storage_->inflated;
+  MapGrid& grid = storage_->inflated;
   for (std::int32_t y = 0; y < grid.height(); ++y) {
     for (std::int32_t x = 0; x < grid.width(); ++x) {
       const core::Vec2 c = frame.center_of({x, y});

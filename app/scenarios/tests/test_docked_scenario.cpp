@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fastnav/core/disc_contact.hpp"
 #include "fastnav/scenarios/scenario.hpp"
 #include "reference_bfs.hpp"
 
@@ -14,7 +15,7 @@ float gap_ahead(const scenarios::Scenario& s) {
   const core::Vec2 dir = core::direction(s.start.heading);
   for (float d = 0.0F; d < 1.0F; d += 0.005F) {
     const core::Vec2 p = s.start.position + (0.25F + d) * dir;
-    if (s.world.view().at(s.frame.cell_of(p)) == core::cost::lethal) return d;
+    if (s.world->view().at(s.frame.cell_of(p)) == core::cost::lethal) return d;
   }
   return 1e9F;
 }
@@ -24,7 +25,7 @@ bool something_beside(const scenarios::Scenario& s, float r) {
   const core::Vec2 left = core::direction(s.start.heading + core::kPi / 2.0F);
   for (const float sign : {1.0F, -1.0F})
     for (float d = 0.25F; d <= 0.25F + r; d += 0.02F)
-      if (s.world.view().at(s.frame.cell_of(s.start.position + sign * d * left)) == core::cost::lethal) return true;
+      if (s.world->view().at(s.frame.cell_of(s.start.position + sign * d * left)) == core::cost::lethal) return true;
   return false;
 }
 }  // namespace
@@ -35,7 +36,7 @@ TEST_CASE("docked: the start faces a wall 0.05-0.30 m away, in every kind of doc
     CAPTURE(seed);
     const scenarios::Scenario s = scenarios::docked_scenario(seed);
     CHECK(s.name == "docked");
-    CHECK(s.world.disc_free(s.start.position, 0.27F));  // the robot stands clear
+    CHECK(core::disc_free(s.world->view(), s.frame, s.start.position, 0.27F));  // the robot stands clear
     const float gap = gap_ahead(s);
     CHECK(gap >= 0.05F - 0.05F);  // the wall's cell may start up to a cell short of its face
     CHECK(gap <= 0.30F + 0.01F);
@@ -64,7 +65,7 @@ TEST_CASE("docked: the start faces a wall 0.05-0.30 m away, in every kind of doc
     const scenarios::Scenario again = scenarios::docked_scenario(seed);
     CHECK(again.start.position == s.start.position);
     CHECK(again.goal == s.goal);
-    CHECK(scenarios::test::cells_differing(again.world.view(), s.world.view()) == 0);
+    CHECK(scenarios::test::cells_differing(again.world->view(), s.world->view()) == 0);
   }
   CHECK(pockets == 20);
   CHECK(boxes_beside == 10);

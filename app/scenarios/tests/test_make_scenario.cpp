@@ -35,10 +35,11 @@ TEST_CASE("make_scenario: an unknown name or obstacle count is an error value") 
 }
 
 TEST_CASE("truth: inflation blocks the cells within 0.25 m of a lethal centre") {
-  host_sim::World w = host_sim::World::room(3.0F, 3.0F);
-  w.grid().set({15, 15}, core::cost::lethal);
-  auto out = std::make_unique<host_sim::WorldGrid>();
-  scenarios::inflate(w.view(), w.frame(), scenarios::kRobotRadiusM, *out);
+  const core::GridFrame frame{};
+  const std::unique_ptr<scenarios::MapGrid> w = scenarios::closed_room(3.0F, 3.0F, frame);
+  w->set({15, 15}, core::cost::lethal);
+  auto out = std::make_unique<scenarios::MapGrid>();
+  scenarios::inflate(w->view(), frame, scenarios::kRobotRadiusM, *out);
   CHECK(out->at({15, 15}) == core::cost::lethal);
   CHECK(out->at({17, 15}) == core::cost::lethal);  // 0.20 m
   CHECK(out->at({17, 16}) == core::cost::lethal);  // 0.224 m
@@ -52,10 +53,11 @@ TEST_CASE("truth: a gap narrower than the robot is closed, a wider one open") {
   // A wall across a 4 m x 3 m room at x = 2 m with a gap of `gap` cells.
   for (const auto& [gap, open] : {std::pair{4, false}, std::pair{5, true}}) {
     CAPTURE(gap);
-    host_sim::World w = host_sim::World::room(4.0F, 3.0F);
+    const core::GridFrame frame{};
+    const std::unique_ptr<scenarios::MapGrid> w = scenarios::closed_room(4.0F, 3.0F, frame);
     for (std::int32_t y = 0; y < 30; ++y)
-      if (y < 10 || y >= 10 + gap) w.grid().set({20, y}, core::cost::lethal);
-    const scenarios::TruthPath p = scenarios::plan_in_truth(w.view(), w.frame(), {0.55F, 1.5F}, {3.45F, 1.5F});
+      if (y < 10 || y >= 10 + gap) w->set({20, y}, core::cost::lethal);
+    const scenarios::TruthPath p = scenarios::plan_in_truth(w->view(), frame, {0.55F, 1.5F}, {3.45F, 1.5F});
     CHECK(p.reachable == open);
   }
 }

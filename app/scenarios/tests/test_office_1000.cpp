@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include "fastnav/core/disc_contact.hpp"
 #include "fastnav/scenarios/scenario.hpp"
 #include "reference_bfs.hpp"
 
@@ -11,14 +12,14 @@ TEST_CASE("office-1000: 1000 x 1000 cells, start and goal far apart with clearan
   CHECK(s.name == "office-1000");
   CHECK(s.known->width() == 1000);
   CHECK(s.known->height() == 1000);
-  CHECK(s.world.view().width == 1000);
-  CHECK(s.world.view().height == 1000);
+  CHECK(s.world->view().width == 1000);
+  CHECK(s.world->view().height == 1000);
   CHECK((s.goal - s.start.position).norm() > 100.0F);
-  CHECK(s.world.disc_free(s.start.position, 0.35F));
-  CHECK(s.world.disc_free(s.goal, 0.35F));
+  CHECK(core::disc_free(s.world->view(), s.frame, s.start.position, 0.35F));
+  CHECK(core::disc_free(s.world->view(), s.frame, s.goal, 0.35F));
   CHECK(s.unknown_obstacles.size() >= 5);
   CHECK(s.goal_reachable_in_truth);
-  CHECK(scenarios::test::bfs_reachable(s.world.view(), s.frame, s.start.position, s.goal));
+  CHECK(scenarios::test::bfs_reachable(s.world->view(), s.frame, s.start.position, s.goal));
   CHECK(s.truth_path_length_m > 134.0);  // at least the straight line
   // Walls and corridors: a fair share of the map is wall, and the known map lacks the boxes.
   std::size_t lethal = 0;
@@ -26,5 +27,5 @@ TEST_CASE("office-1000: 1000 x 1000 cells, start and goal far apart with clearan
     for (std::int32_t x = 0; x < 1000; ++x) lethal += s.known->at({x, y}) == core::cost::lethal ? 1U : 0U;
   CHECK(lethal > 50000);
   CHECK(lethal < 300000);
-  CHECK(scenarios::test::cells_differing(s.world.view(), s.known->view()) > 0);
+  CHECK(scenarios::test::cells_differing(s.world->view(), s.known->view()) > 0);
 }

@@ -28,8 +28,8 @@ TEST_CASE("paper room: 60 x 80 cells of 10 cm, walled all round, free inside") {
   CHECK(s.name == "paper-room");
   CHECK(s.known->width() == 60);
   CHECK(s.known->height() == 80);
-  CHECK(s.world.view().width == 60);
-  CHECK(s.world.view().height == 80);
+  CHECK(s.world->view().width == 60);
+  CHECK(s.world->view().height == 80);
   CHECK(s.frame.resolution_m == Approx(0.1F));
   CHECK(s.frame.origin_m == core::Vec2::Zero());
   for (std::int32_t x = 0; x < 60; ++x) {
@@ -63,22 +63,22 @@ TEST_CASE("paper room: O1 and O2 are in the world and not in the known map") {
   // O1 covers cells 22..27 x 30..35, O2 cells 33..38 x 46..51: 36 cells each.
   for (std::int32_t y = 30; y <= 35; ++y)
     for (std::int32_t x = 22; x <= 27; ++x) {
-      CHECK(s.world.view().at({x, y}) == core::cost::lethal);
+      CHECK(s.world->view().at({x, y}) == core::cost::lethal);
       CHECK(s.known->at({x, y}) == core::cost::free_space);
     }
   for (std::int32_t y = 46; y <= 51; ++y)
     for (std::int32_t x = 33; x <= 38; ++x) {
-      CHECK(s.world.view().at({x, y}) == core::cost::lethal);
+      CHECK(s.world->view().at({x, y}) == core::cost::lethal);
       CHECK(s.known->at({x, y}) == core::cost::free_space);
     }
-  CHECK(scenarios::test::cells_differing(s.world.view(), s.known->view()) == 72);
-  CHECK(s.world.view().at({21, 30}) == core::cost::free_space);
-  CHECK(s.world.view().at({28, 36}) == core::cost::free_space);
+  CHECK(scenarios::test::cells_differing(s.world->view(), s.known->view()) == 72);
+  CHECK(s.world->view().at({21, 30}) == core::cost::free_space);
+  CHECK(s.world->view().at({28, 36}) == core::cost::free_space);
 
   const scenarios::Scenario one = scenarios::paper_room(1);
   REQUIRE(one.unknown_obstacles.size() == 1);
-  CHECK(scenarios::test::cells_differing(one.world.view(), one.known->view()) == 36);
-  CHECK(one.world.view().at({35, 48}) == core::cost::free_space);
+  CHECK(scenarios::test::cells_differing(one.world->view(), one.known->view()) == 36);
+  CHECK(one.world->view().at({35, 48}) == core::cost::free_space);
   CHECK(scenarios::paper_room(0).unknown_obstacles.empty());
 }
 
@@ -95,7 +95,7 @@ TEST_CASE("paper room: D is reachable in the truth with 0, 1 and 2 obstacles") {
     CAPTURE(n);
     const scenarios::Scenario s = scenarios::paper_room(n);
     CHECK(s.goal_reachable_in_truth);
-    CHECK(scenarios::test::bfs_reachable(s.world.view(), s.frame, s.start.position, s.goal));
+    CHECK(scenarios::test::bfs_reachable(s.world->view(), s.frame, s.start.position, s.goal));
     // On the 8-connected grid the free room's shortest path is the octile distance from cell
     // (10, 10) to (50, 70): 4 * sqrt(2) + 2 = 7.66 m; the boxes add a little detour.
     CHECK(s.truth_path_length_m >= 7.65);

@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include "fastnav/core/disc_contact.hpp"
 #include "fastnav/scenarios/scenario.hpp"
 #include "reference_bfs.hpp"
 
@@ -13,7 +14,7 @@ bool boxes_in_world_only(const scenarios::Scenario& s) {
     const scenarios::CellRange r = scenarios::cells_of(b, s.frame);
     for (std::int32_t y = r.lo.y; y <= r.hi.y; ++y)
       for (std::int32_t x = r.lo.x; x <= r.hi.x; ++x)
-        if (s.world.view().at({x, y}) != core::cost::lethal || s.known->at({x, y}) != core::cost::free_space)
+        if (s.world->view().at({x, y}) != core::cost::lethal || s.known->at({x, y}) != core::cost::free_space)
           return false;
   }
   return true;
@@ -27,7 +28,7 @@ TEST_CASE("random: the same seed gives the same scenario, another seed another o
     REQUIRE(a.known->width() == b.known->width());
     REQUIRE(a.known->height() == b.known->height());
     CHECK(scenarios::test::cells_differing(a.known->view(), b.known->view()) == 0);
-    CHECK(scenarios::test::cells_differing(a.world.view(), b.world.view()) == 0);
+    CHECK(scenarios::test::cells_differing(a.world->view(), b.world->view()) == 0);
     CHECK(a.start.position == b.start.position);
     CHECK(a.start.heading == b.start.heading);
     CHECK(a.goal == b.goal);
@@ -44,15 +45,16 @@ TEST_CASE("random: 50 seeds give sound scenarios") {
     const scenarios::Scenario s = scenarios::random_scenario(seed);
     REQUIRE(s.known != nullptr);
     CHECK(s.name == "random");
-    const core::Vec2 size = s.world.size_m();
+    REQUIRE(s.world != nullptr);
+    const core::Vec2 size = s.frame.resolution_m * core::Vec2{static_cast<float>(s.world->width()), static_cast<float>(s.world->height())};
     if (seed % 2 == 1) {  // rooms: 6-12 m a side
       CHECK(size.x() >= 5.99F);
       CHECK(size.x() <= 12.01F);
       CHECK(size.y() >= 5.99F);
       CHECK(size.y() <= 12.01F);
     }
-    CHECK(s.world.disc_free(s.start.position, 0.35F));
-    CHECK(s.world.disc_free(s.goal, 0.35F));
+    CHECK(core::disc_free(s.world->view(), s.frame, s.start.position, 0.35F));
+    CHECK(core::disc_free(s.world->view(), s.frame, s.goal, 0.35F));
     CHECK((s.goal - s.start.position).norm() >= 3.0F);
     CHECK(s.unknown_obstacles.size() >= 2);
     CHECK(s.unknown_obstacles.size() <= 6);
@@ -74,7 +76,7 @@ TEST_CASE("random: reachability in the truth agrees with an independent BFS, and
   for (std::uint64_t seed = 1; seed <= kSeeds; ++seed) {
     CAPTURE(seed);
     const scenarios::Scenario s = scenarios::random_scenario(seed);
-    const bool bfs = scenarios::test::bfs_reachable(s.world.view(), s.frame, s.start.position, s.goal);
+    const bool bfs = scenarios::test::bfs_reachable(s.world->view(), s.frame, s.start.position, s.goal);
     CHECK(s.goal_reachable_in_truth == bfs);
     // Only the seeds that wall the goal off may be unreachable; the known map always has a way.
     if (seed % 5 != 0) CHECK(s.goal_reachable_in_truth);

@@ -14,8 +14,8 @@ TEST_CASE("paper room tables: the app's paper room, cell for cell", "[scenario]"
   const scenarios::Scenario truth = scenarios::paper_room(2);
   REQUIRE(known.known->width() == kRoomWidth);
   REQUIRE(known.known->height() == kRoomHeight);
-  REQUIRE(truth.world.view().width == kRoomWidth);
-  REQUIRE(truth.world.view().height == kRoomHeight);
+  REQUIRE(truth.world->view().width == kRoomWidth);
+  REQUIRE(truth.world->view().height == kRoomHeight);
   CHECK(known.frame.resolution_m == kCellM);
   const core::GridView k = view_of(kKnownRoom), t = view_of(kTruthRoom);
   std::size_t box_cells = 0;
@@ -23,7 +23,7 @@ TEST_CASE("paper room tables: the app's paper room, cell for cell", "[scenario]"
     for (std::int32_t x = -1; x <= kRoomWidth; ++x) {
       INFO("cell " << x << "," << y);
       REQUIRE(int{k.cells[k.index({x, y})]} == int{known.known->at({x, y})});
-      REQUIRE(int{t.cells[t.index({x, y})]} == int{truth.world.view().at({x, y})});
+      REQUIRE(int{t.cells[t.index({x, y})]} == int{truth.world->view().at({x, y})});
       box_cells += k.at({x, y}) != t.at({x, y});
     }
   CHECK(box_cells == 2U * 6U * 6U);  // O1 and O2, 0.6 m a side

@@ -1,11 +1,16 @@
 #pragma once
 // Axis-aligned boxes in metres: walls, doorways and the obstacles a known map lacks.
 #include <cstdint>
+#include <memory>
 
 #include "fastnav/core/geometry.hpp"
-#include "fastnav/host_sim/model/world.hpp"
+#include "fastnav/core/grid.hpp"
 
 namespace fastnav::scenarios {
+
+/// The scenarios' grids (the known map and the truth): up to 1024 x 1024 cells (~1 MB), on the heap.
+inline constexpr std::int32_t kMaxMapSide = 1024;
+using MapGrid = core::Grid<kMaxMapSide, kMaxMapSide>;
 
 /// [x0, x1] x [y0, y1] in metres, x0 <= x1 and y0 <= y1.
 struct Box {
@@ -24,6 +29,11 @@ CellRange cells_of(const Box& box, const core::GridFrame& frame) noexcept;
 
 /// Sets every in-map cell of `box` to `value`; cells outside the map are skipped.
 /// O(cells of the box). Allocates nothing.
-void paint(host_sim::WorldGrid& grid, const core::GridFrame& frame, const Box& box, core::Cost value) noexcept;
+void paint(MapGrid& grid, const core::GridFrame& frame, const Box& box, core::Cost value) noexcept;
+
+/// A closed rectangular room of `width_m` x `height_m` at `frame`'s origin: the outermost ring
+/// of cells lethal, the rest free. Sizes are rounded to whole cells (at least 3) and capped at
+/// kMaxMapSide. Allocates the grid (~1 MB); O(cells).
+std::unique_ptr<MapGrid> closed_room(float width_m, float height_m, const core::GridFrame& frame);
 
 }  // namespace fastnav::scenarios

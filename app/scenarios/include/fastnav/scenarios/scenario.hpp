@@ -10,18 +10,20 @@
 #include <vector>
 
 #include "fastnav/core/geometry.hpp"
-#include "fastnav/host_sim/model/world.hpp"
+#include "fastnav/core/grid.hpp"
 #include "fastnav/scenarios/box.hpp"
 
 namespace fastnav::scenarios {
 
 /// The controller's map: lethal walls and free cells, up to 1024 x 1024 cells (~1 MB).
-using KnownMap = host_sim::WorldGrid;
+using KnownMap = MapGrid;
 
 struct Scenario {
   std::string name;
   std::unique_ptr<KnownMap> known;           ///< the map the controller is given; never null once built
-  host_sim::World world;                     ///< the ground truth: known walls plus the unknown obstacles
+  /// The ground truth: known walls plus the unknown obstacles; never null once built. What a
+  /// simulator is given as its world (the composition root converts it).
+  std::unique_ptr<MapGrid> world;
   core::GridFrame frame;                     ///< shared by both grids: 10 cm cells, origin (0, 0)
   core::Pose2 start;                         ///< metres, heading in radians
   core::Vec2 goal = core::Vec2::Zero();      ///< metres

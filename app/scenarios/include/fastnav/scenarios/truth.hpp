@@ -6,7 +6,7 @@
 
 #include "fastnav/core/geometry.hpp"
 #include "fastnav/core/planner.hpp"
-#include "fastnav/host_sim/model/world.hpp"
+#include "fastnav/scenarios/box.hpp"
 
 namespace fastnav::scenarios {
 
@@ -16,7 +16,7 @@ inline constexpr float kRobotRadiusM = 0.25F;
 /// Writes into `out` (resized to `in`'s size) a grid where a cell is lethal when the centre of
 /// some lethal cell of `in` (or of a cell outside it: the outside counts as lethal) lies within
 /// `radius_m` (distance <= radius) of its centre, and free otherwise. O(cells * (r / res)^2).
-void inflate(const core::GridView& in, const core::GridFrame& frame, float radius_m, host_sim::WorldGrid& out) noexcept;
+void inflate(const core::GridView& in, const core::GridFrame& frame, float radius_m, MapGrid& out) noexcept;
 
 struct TruthPath {
   core::PlanStatus status = core::PlanStatus::no_path;
