@@ -1,4 +1,5 @@
 # The controller side: libraries beside the core that may use the heap and the OS.
+#   png/    the PNG encoder (libpng), shared by the map writers and render
 #   maps/   map and scenario loaders (Moving AI now; ROS, images and ARIA maps later)
 #   peers/  the planners fastnav is measured against (textbook A*, Boost.Graph A*)
 #   navigator/  the navigation controller (sense, plan, follow, replan, recover)
@@ -6,6 +7,7 @@
 #   render/     a run drawn as a PNG
 #   offline/    the paper's offline experiment: its test map, the weight sweep, a search's picture
 #   cli/    the `fastnav` command-line tool's commands
+add_subdirectory(png)
 add_subdirectory(maps)
 add_subdirectory(peers)
 add_subdirectory(navigator)

@@ -23,7 +23,7 @@ add_library(fastnav_netpbm INTERFACE)
 target_include_directories(fastnav_netpbm SYSTEM INTERFACE ${FASTNAV_NETPBM_INCLUDE_DIR})
 target_link_libraries(fastnav_netpbm INTERFACE ${FASTNAV_NETPBM_LIBRARY})
 
-# The readers, without the writers (which need render's PNG encoder): what the fuzz targets build.
+# The readers, without the writers (which need app/png's encoder): what the fuzz targets build.
 set(FASTNAV_MAPS_READER_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/file_bytes.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/movingai.cpp

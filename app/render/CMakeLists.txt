@@ -1,11 +1,6 @@
 # A navigation run drawn as a PNG (libpng): maps, unknown obstacles, sensed cells, paths, trajectory.
+# The PNG encoding itself is app/png's (fastnav::png), shared with the map writers.
 find_package(PNG REQUIRED)
-# The PNG encoder alone (libpng only), shared with the map writers in app/maps.
-add_library(fastnav_png STATIC src/png_pixels.cpp)
-add_library(fastnav::png ALIAS fastnav_png)
-target_include_directories(fastnav_png PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(fastnav_png PRIVATE PNG::PNG fastnav_warnings)
-
 add_library(fastnav_render STATIC
   src/image.cpp
   src/draw.cpp

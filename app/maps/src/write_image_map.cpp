@@ -1,6 +1,6 @@
-// A map as a grey PNG picture, through render's PNG encoder (the project's only one).
+// A map as a grey PNG picture, through app/png's encoder (the project's only one).
 #include "fastnav/maps/map_writers.hpp"
-#include "fastnav/render/png_pixels.hpp"
+#include "fastnav/png/png_pixels.hpp"
 #include "file_bytes.hpp"
 
 namespace fastnav::maps {
@@ -20,7 +20,7 @@ std::string write_png_map(const std::string& path, const GridMap& grid) noexcept
     }
     std::vector<std::uint8_t> pixels(grid.cells.size());
     for (std::size_t i = 0; i < pixels.size(); ++i) pixels[i] = map_grey(grid.cells[i]);
-    return render::write_png_pixels(path, grid.width, grid.height, render::PngPixels::grey, pixels);
+    return png::write_png_pixels(path, grid.width, grid.height, png::PngPixels::grey, pixels);
   });
 }
 

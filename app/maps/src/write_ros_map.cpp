@@ -1,5 +1,5 @@
 // A map_server map: the YAML through yaml-cpp's emitter, the image through libnetpbm (PGM) or
-// render's PNG encoder.
+// app/png's PNG encoder.
 #include <yaml-cpp/yaml.h>
 
 #include <charconv>
@@ -19,7 +19,7 @@ extern "C" {
 
 #include "fastnav/maps/map_writers.hpp"
 #include "fastnav/maps/occupancy_image.hpp"
-#include "fastnav/render/png_pixels.hpp"
+#include "fastnav/png/png_pixels.hpp"
 #include "file_bytes.hpp"
 #include "netpbm_glue.hpp"
 
@@ -143,7 +143,7 @@ std::string write(const std::string& yaml_path, const GridMap& grid, const MapFr
   const std::vector<std::uint8_t> pixels = pixels_of(grid, mode);
   const std::string image_error =
       options.image == RosImageFormat::png
-          ? render::write_png_pixels(image.string(), grid.width, grid.height, render::PngPixels::grey, pixels)
+          ? png::write_png_pixels(image.string(), grid.width, grid.height, png::PngPixels::grey, pixels)
           : write_pgm(image.string(), grid, pixels);
   if (!image_error.empty()) return image_error;
 

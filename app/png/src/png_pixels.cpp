@@ -1,13 +1,13 @@
 // PNG encoding on libpng's simplified API: no setjmp/longjmp error handling to get wrong, and
 // libpng removes a file it failed to finish.
-#include "fastnav/render/png_pixels.hpp"
+#include "fastnav/png/png_pixels.hpp"
 
 #include <png.h>
 
 #include <cstddef>
 #include <limits>
 
-namespace fastnav::render {
+namespace fastnav::png {
 
 std::string write_png_pixels(const std::string& path, std::int32_t width, std::int32_t height, PngPixels layout,
                              const std::vector<std::uint8_t>& pixels) {
@@ -33,4 +33,4 @@ std::string write_png_pixels(const std::string& path, std::int32_t width, std::i
   return {};
 }
 
-}  // namespace fastnav::render
+}  // namespace fastnav::png

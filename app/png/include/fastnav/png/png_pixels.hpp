@@ -1,12 +1,13 @@
 #pragma once
 // The one PNG encoder of the project (libpng's simplified API), for raw 8-bit pixel rows:
-// run pictures (RGB) and map images (grey, grey + alpha) both go through it. Depends on
-// libpng only, so the map writers can use it without the rest of render.
+// run pictures (RGB, app/render) and map images (grey, grey + alpha, app/maps' writers) both
+// go through it. Its own library on libpng only, so maps and render share it and neither
+// includes the other.
 #include <cstdint>
 #include <string>
 #include <vector>
 
-namespace fastnav::render {
+namespace fastnav::png {
 
 enum class PngPixels : std::uint8_t {
   grey,        ///< 1 byte a pixel
@@ -25,4 +26,4 @@ constexpr int bytes_per_pixel(PngPixels layout) noexcept {
 std::string write_png_pixels(const std::string& path, std::int32_t width, std::int32_t height, PngPixels layout,
                              const std::vector<std::uint8_t>& pixels);
 
-}  // namespace fastnav::render
+}  // namespace fastnav::png
