@@ -2,8 +2,9 @@
 # tests live beside their modules; the core's live here, so that core/ holds only code that
 # obeys the core's rules.)
 add_subdirectory(core)
-if(NOT CMAKE_CROSSCOMPILING)  # a check of the source text: the host build's, once
+if(NOT CMAKE_CROSSCOMPILING)  # checks of the source text: the host build's, once
   add_subdirectory(core_rules)
+  add_subdirectory(layering)
 endif()
 if(FASTNAV_BUILD_HOST)
   add_subdirectory(cli)

@@ -2,7 +2,9 @@
 # code (no I/O, no heap, no exceptions: fastnav_bridge_codec, fuzzed and unit-tested alone);
 # fastnav_bridge adds the byte stream over a CAN bus, the in-process loopback bus, the CAN
 # bus over a byte stream, the relay engine and the telemetry publisher (host code: threads,
-# heap at set-up). Both depend on hal interfaces only; targets/ opens the posix devices.
+# heap at set-up). Both depend on hal interfaces only, and fastnav_bridge on the Pioneer codec
+# (it carries the Pioneer link; its SipWatcher reads the SIPs in it for telemetry), never on the
+# Pioneer client; targets/ opens the posix devices.
 set(FASTNAV_BRIDGE_CODEC_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/isotp.cpp)
 add_library(fastnav_bridge_codec STATIC ${FASTNAV_BRIDGE_CODEC_SOURCES})
@@ -22,7 +24,7 @@ add_library(fastnav_bridge STATIC
   src/telemetry_publisher.cpp)
 add_library(fastnav::bridge ALIAS fastnav_bridge)
 target_include_directories(fastnav_bridge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(fastnav_bridge PUBLIC fastnav::bridge_codec fastnav::hal fastnav::pioneer Threads::Threads
+target_link_libraries(fastnav_bridge PUBLIC fastnav::bridge_codec fastnav::hal fastnav::pioneer_protocol Threads::Threads
   PRIVATE fastnav_warnings)
 
 if(FASTNAV_BUILD_TESTS)
