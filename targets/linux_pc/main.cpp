@@ -7,7 +7,7 @@
 #include "board.hpp"
 #include "fastnav/cli/cli.hpp"
 #include "fastnav/host_sim/simulated_base.hpp"
-#include "fastnav/host_sim/world.hpp"
+#include "fastnav/host_sim/model/world.hpp"
 
 namespace {
 
