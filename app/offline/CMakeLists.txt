@@ -6,7 +6,7 @@ fastnav_add_module(offline
     src/sweep.cpp
     src/search_picture.cpp
   DEPENDS fastnav::core fastnav::maps fastnav::render
-  PRIVATE_DEPENDS fastnav::peers)
+  PRIVATE_DEPENDS fastnav::peers fastnav::navigator)  # navigator: its map capacity only
 
 fastnav_add_tests(offline_tests PREFIX "offline: "
   SOURCES

@@ -12,7 +12,7 @@ add_library(fastnav_scenarios STATIC
   src/make_scenario.cpp)
 add_library(fastnav::scenarios ALIAS fastnav_scenarios)
 target_include_directories(fastnav_scenarios PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE src)
-target_link_libraries(fastnav_scenarios PUBLIC fastnav::core PRIVATE fastnav_warnings)
+target_link_libraries(fastnav_scenarios PUBLIC fastnav::core fastnav::navigator PRIVATE fastnav_warnings)
 
 if(FASTNAV_BUILD_TESTS)
   add_executable(scenarios_tests

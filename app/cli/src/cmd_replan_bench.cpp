@@ -17,12 +17,13 @@
 #include "fastnav/core/dstar_lite.hpp"
 #include "fastnav/core/replanner.hpp"
 #include "fastnav/maps/movingai.hpp"
+#include "fastnav/navigator/capacity.hpp"
 #include "stats.hpp"
 
 namespace fastnav::cli {
 namespace {
 
-constexpr std::int32_t kSide = 1024;
+constexpr std::int32_t kSide = nav::kMaxMapSide;  // the navigator's planners, at its capacity
 using BenchGrid = core::Grid<kSide, kSide>;
 using BenchAStar = core::FastAStar<kSide, kSide>;
 using BenchDStar = core::DStarLite<kSide, kSide>;

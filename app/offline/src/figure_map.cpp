@@ -3,11 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fastnav/navigator/capacity.hpp"
+
 namespace fastnav::offline {
 namespace {
 
 constexpr std::int32_t kRefWidth = 100, kRefHeight = 80;
-constexpr std::int32_t kMinWidth = 50, kMinHeight = 40, kMaxSide = 1024;
+constexpr std::int32_t kMinWidth = 50, kMinHeight = 40;
+constexpr std::int32_t kMaxSide = nav::kMaxMapSide;  // a figure map the controller and the tools take
 
 // The obstacles at the reference size 100 x 80, scaled to the spec's size. A bar across the
 // diagonal from the start and a wall beside the goal make the straight line useless; the wall

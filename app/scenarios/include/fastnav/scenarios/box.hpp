@@ -5,11 +5,13 @@
 
 #include "fastnav/core/geometry.hpp"
 #include "fastnav/core/grid.hpp"
+#include "fastnav/navigator/capacity.hpp"
 
 namespace fastnav::scenarios {
 
-/// The scenarios' grids (the known map and the truth): up to 1024 x 1024 cells (~1 MB), on the heap.
-inline constexpr std::int32_t kMaxMapSide = 1024;
+/// The scenarios' grids (the known map and the truth), on the heap: up to the controller's
+/// capacity (~1 MB; its one home: navigator/capacity.hpp).
+using nav::kMaxMapSide;
 using MapGrid = core::Grid<kMaxMapSide, kMaxMapSide>;
 
 /// [x0, x1] x [y0, y1] in metres, x0 <= x1 and y0 <= y1.

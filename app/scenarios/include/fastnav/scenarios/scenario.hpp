@@ -15,7 +15,7 @@
 
 namespace fastnav::scenarios {
 
-/// The controller's map: lethal walls and free cells, up to 1024 x 1024 cells (~1 MB).
+/// The controller's map: lethal walls and free cells, up to kMaxMapSide a side (~1 MB).
 using KnownMap = MapGrid;
 
 struct Scenario {
