@@ -7,8 +7,7 @@ add_library(fastnav_core STATIC
   src/follower.cpp
   src/action_limiter.cpp
   src/dstar_lite.cpp
-  src/compact_planner.cpp   # the fast A* and the costmap in a microcontroller's RAM
-  src/compact_costmap.cpp
+  src/compact_costmap.cpp   # the costmap in a microcontroller's RAM
   src/swept_disc.cpp)
 add_library(fastnav::core ALIAS fastnav_core)
 target_include_directories(fastnav_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,3 +1,5 @@
+// The fast A*'s one search, for every width of cell index: FastAStar (32-bit) and
+// CompactFastAStar (16-bit) are its two instantiations at the end of this file.
 #include "fastnav/core/planner.hpp"
 
 #include "open_list.hpp"
@@ -21,11 +23,11 @@ template <class H>
 // One step from the cell being expanded to a neighbour v: keep v if it is new this search or
 // cheaper than before; a closed cell reached more cheaply is reopened (the textbook listing's
 // "remove n' from closed and add it to open").
-template <class H>
+template <class H, class Index>
 struct Relax {
   std::uint32_t* g;
   std::uint16_t* mark;
-  detail::OpenList& open;
+  detail::OpenList<Index>& open;
   std::uint16_t id;
   CellXY goal;
   std::uint32_t wq;
@@ -46,10 +48,11 @@ struct Relax {
     g[v] = gv;
     mark[v] = static_cast<std::uint16_t>((id << 4) | dir);
     const std::uint64_t key = key_of<H>(vx, vy, gv, goal, wq);
+    // v < capacity <= BasicPlanner<Index>::max_cells: BasicFastAStar's static_assert.
     if (in_open) {
-      open.decrease(key, v);
+      open.decrease(key, static_cast<Index>(v));
     } else {
-      open.push(key, v);
+      open.push(key, static_cast<Index>(v));
     }
   }
 };
@@ -85,7 +88,8 @@ const char* to_string(Heuristic h) noexcept {
   return "unknown";
 }
 
-std::uint16_t PlannerBase::next_search_id() noexcept {
+template <class Index>
+std::uint16_t BasicPlanner<Index>::next_search_id() noexcept {
   if (search_id_ >= kMaxSearchId) {
     for (std::size_t i = 0; i < capacity_; ++i) mark_[i] = 0;
     search_id_ = 0;
@@ -93,14 +97,16 @@ std::uint16_t PlannerBase::next_search_id() noexcept {
   return ++search_id_;
 }
 
-bool PlannerBase::expanded_in_last_search(std::size_t padded_index) const noexcept {
+template <class Index>
+bool BasicPlanner<Index>::expanded_in_last_search(std::size_t padded_index) const noexcept {
   if (padded_index >= capacity_) return false;
   const std::uint16_t m = mark_[padded_index];
   return (m >> 4) == search_id_ && (m & kClosedBit) != 0;
 }
 
-PlanResult PlannerBase::plan(const GridView& grid, CellXY start, CellXY goal, const PlanOptions& options,
-                             PathSpan& path) noexcept {
+template <class Index>
+PlanResult BasicPlanner<Index>::plan(const GridView& grid, CellXY start, CellXY goal, const PlanOptions& options,
+                                     PathSpan& path) noexcept {
   path.size = 0;
   PlanResult r;
   if (!(options.weight >= 0.0F && options.weight <= 255.0F)) return r.status = PlanStatus::bad_options, r;
@@ -123,9 +129,10 @@ PlanResult PlannerBase::plan(const GridView& grid, CellXY start, CellXY goal, co
   return r.status = PlanStatus::bad_options, r;
 }
 
+template <class Index>
 template <class H, bool Eight>
-PlanResult PlannerBase::search(const GridView& grid, std::uint32_t start, std::uint32_t goal,
-                               const PlanOptions& options, PathSpan& path) noexcept {
+PlanResult BasicPlanner<Index>::search(const GridView& grid, std::uint32_t start, std::uint32_t goal,
+                                       const PlanOptions& options, PathSpan& path) noexcept {
   PlanResult r;
   if (unknown_as_ != options.unknown_as || !tables_ready_) {
     for (unsigned c = 0; c < 256; ++c) {
@@ -142,20 +149,23 @@ PlanResult PlannerBase::search(const GridView& grid, std::uint32_t start, std::u
   const std::uint32_t back[8] = {stride, 0U - stride, 1U, 0U - 1U, stride + 1U, stride - 1U, 1U - stride, 0U - stride - 1U};
   // Row of a padded index by a multiply instead of a division; the estimate is off by at most
   // one row for any 32-bit index, and the two (never taken, so free) corrections make it exact.
-  const double inv_stride = 1.0 / stride;
+  // A 16-bit index (a microcontroller, whose FPU is single precision) divides: exact, and one
+  // hardware instruction there.
+  constexpr bool kDivide = sizeof(Index) < sizeof(std::uint32_t);
+  const double inv_stride = kDivide ? 0.0 : 1.0 / stride;
   const CellXY goal_xy = grid.cell(goal);
   const std::uint32_t wq = weight_q8(options.weight);
   const std::uint16_t id = next_search_id();
   const auto open_mark = static_cast<std::uint16_t>(id << 4);
   std::uint32_t* const g = g_;
   std::uint16_t* const mark = mark_;
-  detail::OpenList open(keys_, slots_, pos_, open_capacity_);
+  detail::OpenList<Index> open(keys_, slots_, pos_, open_capacity_);
 
   g[start] = 0;
   mark[start] = open_mark;
   const CellXY start_xy = grid.cell(start);
-  open.push(key_of<H>(start_xy.x, start_xy.y, 0, goal_xy, wq), start);
-  Relax<H> relax{g, mark, open, id, goal_xy, wq};
+  open.push(key_of<H>(start_xy.x, start_xy.y, 0, goal_xy, wq), static_cast<Index>(start));
+  Relax<H, Index> relax{g, mark, open, id, goal_xy, wq};
   const std::uint32_t budget = options.max_expansions != 0 ? options.max_expansions : 0xFFFFFFFFU;
   // Any step costs at most this, so a cell with g below kMaxExpandableG cannot overflow a neighbour.
   constexpr std::uint32_t kMaxExpandableG = 0xFFFFFFFFU - step::enter_cost(step::diagonal, cost::max_level);
@@ -170,9 +180,14 @@ PlanResult PlannerBase::search(const GridView& grid, std::uint32_t start, std::u
     if (u == goal) break;
 
     const std::uint32_t gu = g[u];
-    auto row = static_cast<std::uint32_t>(u * inv_stride);
-    if (row * stride > u) --row;
-    if ((row + 1) * stride <= u) ++row;
+    std::uint32_t row;
+    if constexpr (kDivide) {
+      row = u / stride;
+    } else {
+      row = static_cast<std::uint32_t>(u * inv_stride);
+      if (row * stride > u) --row;
+      if ((row + 1) * stride <= u) ++row;
+    }
     const auto uy = static_cast<std::int32_t>(row) - 1;
     const auto ux = static_cast<std::int32_t>(u - row * stride) - 1;
     if (gu > kMaxExpandableG) {
@@ -228,5 +243,8 @@ PlanResult PlannerBase::search(const GridView& grid, std::uint32_t start, std::u
   r.status = PlanStatus::found;
   return r;
 }
+
+template class BasicPlanner<std::uint32_t>;
+template class BasicPlanner<std::uint16_t>;
 
 }  // namespace fastnav::core

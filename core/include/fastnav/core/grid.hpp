@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "fastnav/core/cost.hpp"
+#include "fastnav/core/span.hpp"
 
 namespace fastnav::core {
 
@@ -16,6 +17,12 @@ struct CellXY {
   std::int32_t y = 0;
   friend constexpr bool operator==(CellXY, CellXY) noexcept = default;
 };
+
+/// A caller-owned list of cells (span.hpp): the cells that changed, with `overflow` when more
+/// did not fit (occupancy, costmap, replanners).
+using CellSpan = BoundedSpan<CellXY>;
+/// The same type under the name a planner's path buffer reads best with: cells, start first.
+using PathSpan = BoundedSpan<CellXY>;
 
 /// A size-erased, read-only view of a padded grid: what algorithms take, so they are not
 /// templated on every capacity. `cells` points at the padded storage; stride = width + 2.

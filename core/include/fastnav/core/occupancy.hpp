@@ -40,27 +40,8 @@ struct InverseSonarModel {
   LogOdds free_at = -10;           ///< log-odds at or below: free
 };
 
-/// A size-erased, caller-owned list of cells; `overflow` says that more did not fit.
-struct CellSpan {
-  CellXY* data = nullptr;
-  std::uint32_t capacity = 0;
-  std::uint32_t size = 0;
-  bool overflow = false;
-  void clear() noexcept {
-    size = 0;
-    overflow = false;
-  }
-  void push(CellXY c) noexcept {
-    if (size < capacity) {
-      data[size++] = c;
-    } else {
-      overflow = true;
-    }
-  }
-};
-
 template <std::uint32_t Capacity>
-struct CellList {
+struct CellList {  // storage for a CellSpan (grid.hpp) inside the object
   std::array<CellXY, Capacity> cells{};
   CellSpan span() noexcept { return CellSpan{cells.data(), Capacity, 0, false}; }
 };

@@ -13,6 +13,8 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
+#include <type_traits>
 
 #include "fastnav/core/grid.hpp"
 #include "fastnav/core/heuristics.hpp"
@@ -58,13 +60,6 @@ struct PlanResult {
   double cost() const noexcept { return static_cast<double>(cost_units) / step::units_per_cell; }
 };
 
-/// A size-erased, caller-owned path buffer.
-struct PathSpan {
-  CellXY* data = nullptr;
-  std::uint32_t capacity = 0;
-  std::uint32_t size = 0;
-};
-
 /// Fixed-capacity path storage inside the object; `span()` (O(1)) hands it to the planner.
 template <std::uint32_t Capacity>
 struct PathBuffer {
@@ -73,11 +68,12 @@ struct PathBuffer {
   PathSpan span() noexcept { return PathSpan{cells.data(), Capacity, 0}; }
 };
 
-/// The algorithm, over storage that a FastAStar<N> owns. Not templated on the capacity.
-class PlannerBase {
+/// What every fast A* answers to, whatever its index width or capacity: the navigator, the
+/// from-scratch replanner and the tools hold a Planner&. Allocates nothing, never throws.
+class Planner {
  public:
-  PlannerBase(const PlannerBase&) = delete;
-  PlannerBase& operator=(const PlannerBase&) = delete;
+  Planner(const Planner&) = delete;
+  Planner& operator=(const Planner&) = delete;
 
   /// Plans from `start` to `goal` on `grid` and writes the cells, start first, into `path`.
   /// Time: O(E log n) for E expansions and at most n open cells (E <= map cells, more only when
@@ -85,13 +81,8 @@ class PlannerBase {
   ///   cleared between searches (once every 4095 calls, O(cells)).
   /// Memory: none beyond the object; allocates nothing, never throws.
   /// All-or-nothing: `path.size` is the path length on `found`, else 0.
-  PlanResult plan(const GridView& grid, CellXY start, CellXY goal, const PlanOptions& options,
-                  PathSpan& path) noexcept;
-
-  /// Padded cells (map cells plus a one-cell border) this planner can search.
-  std::size_t capacity_cells() const noexcept { return capacity_; }
-  /// Cells that may be open at once (the heap's slots; one more fits in the front slot).
-  std::size_t open_capacity() const noexcept { return open_capacity_; }
+  virtual PlanResult plan(const GridView& grid, CellXY start, CellXY goal, const PlanOptions& options,
+                          PathSpan& path) noexcept = 0;
   /// True when the cell at `padded_index` (GridView::index of the grid last planned on) was
   /// expanded by the last search and is closed: what a picture of the search draws. The last
   /// search is the latest plan() call that got past its argument checks (every status but
@@ -100,17 +91,48 @@ class PlannerBase {
   /// heuristic) and still open when the search stopped reads false, so the count of true cells
   /// is at most PlanResult::expansions, and equal when nothing was reopened.
   /// False for any index outside the planner's capacity. O(1), reads the marker array only.
-  bool expanded_in_last_search(std::size_t padded_index) const noexcept;
-  /// Bytes per padded cell: g (4), marker (2), heap slot of the cell (4).
-  static constexpr std::size_t bytes_per_cell = sizeof(std::uint32_t) + sizeof(std::uint16_t) + sizeof(std::uint32_t);
-  /// Bytes per open-list slot: key (8), cell (4).
-  static constexpr std::size_t bytes_per_open_slot = sizeof(std::uint64_t) + sizeof(std::uint32_t);
+  virtual bool expanded_in_last_search(std::size_t padded_index) const noexcept = 0;
+  /// Padded cells (map cells plus a one-cell border) this planner can search. O(1).
+  virtual std::size_t capacity_cells() const noexcept = 0;
+  /// Cells that may be open at once (the heap's slots; one more fits in the front slot). O(1).
+  virtual std::size_t open_capacity() const noexcept = 0;
 
  protected:
-  PlannerBase(std::uint32_t* g, std::uint16_t* mark, std::uint64_t* keys, std::uint32_t* slots, std::uint32_t* pos,
-              std::size_t capacity, std::size_t open_capacity) noexcept
+  Planner() = default;
+  ~Planner() = default;
+};
+
+/// The algorithm, over storage that a BasicFastAStar owns: templated on the width of a cell
+/// index (uint32_t: FastAStar, any map; uint16_t: CompactFastAStar, up to 65,535 padded cells,
+/// for a microcontroller's RAM), never on the capacity. One search, instantiated for both
+/// widths in planner.cpp, so both answer every query with the same status, cost, expansions
+/// and path.
+template <class Index>
+class BasicPlanner : public Planner {
+  static_assert(std::is_same_v<Index, std::uint32_t> || std::is_same_v<Index, std::uint16_t>,
+                "planner.cpp instantiates the search for 32- and 16-bit cell indices");
+
+ public:
+  using index_type = Index;
+  /// Bounds and answers as Planner::plan.
+  PlanResult plan(const GridView& grid, CellXY start, CellXY goal, const PlanOptions& options,
+                  PathSpan& path) noexcept final;
+  bool expanded_in_last_search(std::size_t padded_index) const noexcept final;
+  std::size_t capacity_cells() const noexcept final { return capacity_; }
+  std::size_t open_capacity() const noexcept final { return open_capacity_; }
+
+  /// Bytes per padded cell: g (4), marker (2), heap slot of the cell (sizeof(Index)).
+  static constexpr std::size_t bytes_per_cell = sizeof(std::uint32_t) + sizeof(std::uint16_t) + sizeof(Index);
+  /// Bytes per open-list slot: key (8), cell (sizeof(Index)).
+  static constexpr std::size_t bytes_per_open_slot = sizeof(std::uint64_t) + sizeof(Index);
+  /// The most padded cells an Index can number (its largest value marks the front slot).
+  static constexpr std::size_t max_cells = std::numeric_limits<Index>::max();
+
+ protected:
+  BasicPlanner(std::uint32_t* g, std::uint16_t* mark, std::uint64_t* keys, Index* slots, Index* pos,
+               std::size_t capacity, std::size_t open_capacity) noexcept
       : g_(g), mark_(mark), keys_(keys), slots_(slots), pos_(pos), capacity_(capacity), open_capacity_(open_capacity) {}
-  ~PlannerBase() = default;
+  ~BasicPlanner() = default;
 
  private:
   template <class H, bool Eight>
@@ -119,10 +141,10 @@ class PlannerBase {
   std::uint16_t next_search_id() noexcept;
 
   std::uint32_t* g_;
-  std::uint16_t* mark_;   // (search id << 4) | closed << 3 | direction from the parent
-  std::uint64_t* keys_;   // open list: key of each heap slot
-  std::uint32_t* slots_;  // open list: cell of each heap slot
-  std::uint32_t* pos_;    // open list: heap slot of each open cell
+  std::uint16_t* mark_;  // (search id << 4) | closed << 3 | direction from the parent
+  std::uint64_t* keys_;  // open list: key of each heap slot
+  Index* slots_;         // open list: cell of each heap slot
+  Index* pos_;           // open list: heap slot of each open cell
   std::size_t capacity_;
   std::size_t open_capacity_;
   std::uint16_t search_id_ = 0;
@@ -132,41 +154,58 @@ class PlannerBase {
   std::array<std::uint32_t, 256> diagonal_{};
 };
 
+
+/// The fast A* for any map (32-bit cell indices).
+using PlannerBase = BasicPlanner<std::uint32_t>;
+/// The fast A* with 16-bit cell indices (compact_planner.hpp).
+using CompactPlannerBase = BasicPlanner<std::uint16_t>;
+
 namespace detail {
-// Storage comes first among FastAStar's bases, so it exists before PlannerBase points at it.
-template <std::size_t Cells, std::size_t OpenSlots>
+// Storage comes first among BasicFastAStar's bases, so it exists before the planner points at it.
+template <class Index, std::size_t Cells, std::size_t OpenSlots>
 struct PlannerStorage {  // widest first, so no padding between the arrays
   std::array<std::uint64_t, OpenSlots> keys{};
   std::array<std::uint32_t, Cells> g{};
-  std::array<std::uint32_t, OpenSlots> slots{};
-  std::array<std::uint32_t, Cells> pos{};
+  std::array<Index, Cells> pos{};
+  std::array<Index, OpenSlots> slots{};
   std::array<std::uint16_t, Cells> mark{};
 };
 }  // namespace detail
 
-/// FastAStar<MaxWidth, MaxHeight, OpenCapacity>: a planner for maps up to that size, storage
-/// inside the object: bytes_per_cell per padded cell plus bytes_per_open_slot per open slot.
-/// OpenCapacity defaults to every cell, so the open list can never fill; a smaller one (a
-/// microcontroller's RAM) makes plan() answer open_list_full when more cells are open at once.
-/// Put large planners in static storage.
-template <std::int32_t MaxWidth, std::int32_t MaxHeight,
+/// BasicFastAStar<Index, MaxWidth, MaxHeight, OpenCapacity>: a planner for maps up to that
+/// size, storage inside the object: bytes_per_cell per padded cell plus bytes_per_open_slot per
+/// open slot. OpenCapacity defaults to every cell, so the open list can never fill; a smaller
+/// one (a microcontroller's RAM) makes plan() answer open_list_full when more cells are open at
+/// once. Put large planners in static storage. Use it as FastAStar or CompactFastAStar.
+template <class Index, std::int32_t MaxWidth, std::int32_t MaxHeight,
           std::size_t OpenCapacity = Grid<MaxWidth, MaxHeight>::capacity_padded>
-class FastAStar final : private detail::PlannerStorage<Grid<MaxWidth, MaxHeight>::capacity_padded, OpenCapacity>,
-                        public PlannerBase {
-  using Storage = detail::PlannerStorage<Grid<MaxWidth, MaxHeight>::capacity_padded, OpenCapacity>;
+class BasicFastAStar final
+    : private detail::PlannerStorage<Index, Grid<MaxWidth, MaxHeight>::capacity_padded, OpenCapacity>,
+      public BasicPlanner<Index> {
+  using Storage = detail::PlannerStorage<Index, Grid<MaxWidth, MaxHeight>::capacity_padded, OpenCapacity>;
+  using Base = BasicPlanner<Index>;
   static_assert(OpenCapacity >= 1, "the open list needs a slot");
+  static_assert(Grid<MaxWidth, MaxHeight>::capacity_padded <= Base::max_cells,
+                "a compact planner indexes cells in 16 bits: use FastAStar for larger maps");
+  static_assert(OpenCapacity < Base::max_cells, "heap slots are Index-wide and its largest value marks the front slot");
 
  public:
   static constexpr std::size_t capacity = Grid<MaxWidth, MaxHeight>::capacity_padded;
   static constexpr std::size_t open_slots = OpenCapacity;
-  /// The whole planner, in bytes.
-  static constexpr std::size_t storage_bytes = capacity * bytes_per_cell + open_slots * bytes_per_open_slot;
+  /// The whole planner's arrays, in bytes.
+  static constexpr std::size_t storage_bytes = capacity * Base::bytes_per_cell + open_slots * Base::bytes_per_open_slot;
   static_assert(sizeof(Storage) - storage_bytes < alignof(Storage), "the byte counts must describe the storage");
   /// O(capacity): zero-fills the storage. Allocates nothing.
-  FastAStar() noexcept
+  BasicFastAStar() noexcept
       : Storage(),
-        PlannerBase(Storage::g.data(), Storage::mark.data(), Storage::keys.data(), Storage::slots.data(),
-                    Storage::pos.data(), capacity, OpenCapacity) {}
+        Base(Storage::g.data(), Storage::mark.data(), Storage::keys.data(), Storage::slots.data(), Storage::pos.data(),
+             capacity, OpenCapacity) {}
 };
+
+/// FastAStar<MaxWidth, MaxHeight, OpenCapacity>: the fast A* with 32-bit cell indices, 10 bytes
+/// per padded cell plus 12 per open slot.
+template <std::int32_t MaxWidth, std::int32_t MaxHeight,
+          std::size_t OpenCapacity = Grid<MaxWidth, MaxHeight>::capacity_padded>
+using FastAStar = BasicFastAStar<std::uint32_t, MaxWidth, MaxHeight, OpenCapacity>;
 
 }  // namespace fastnav::core

@@ -26,10 +26,11 @@ class Replanner {
   ~Replanner() = default;
 };
 
-/// The baseline: a fresh fast A* search on every call (changes are not needed).
+/// The baseline: a fresh fast A* search on every call (changes are not needed), with any
+/// Planner: FastAStar or CompactFastAStar.
 class FromScratchReplanner final : public Replanner {
  public:
-  explicit FromScratchReplanner(PlannerBase& planner) noexcept : planner_(planner) {}
+  explicit FromScratchReplanner(Planner& planner) noexcept : planner_(planner) {}
   PlanResult replan(const GridView& grid, CellXY start, CellXY goal, const CellSpan&, const PlanOptions& options,
                     PathSpan& path) noexcept override {
     return planner_.plan(grid, start, goal, options, path);
@@ -37,7 +38,7 @@ class FromScratchReplanner final : public Replanner {
   const char* name() const noexcept override { return "fast-astar"; }
 
  private:
-  PlannerBase& planner_;
+  Planner& planner_;
 };
 
 }  // namespace fastnav::core
