@@ -22,9 +22,10 @@ class OpenList {
   static constexpr std::size_t arity = 4;
   static constexpr Index in_front = std::numeric_limits<Index>::max();  // pos_ value of the front slot's cell
 
-  /// keys and cells: `capacity` heap slots (capacity < in_front); pos: one per cell (the slot
-  /// of an open cell).
-  OpenList(std::uint64_t* keys, Index* cells, Index* pos, std::size_t capacity) noexcept
+  /// keys and cells: `capacity` heap slots (capacity < in_front); pos: one word per cell, the
+  /// slot of an open cell (the list writes only the words of cells it holds, so the planner
+  /// keeps g in the words of the other cells).
+  OpenList(std::uint64_t* keys, Index* cells, std::uint32_t* pos, std::size_t capacity) noexcept
       : keys_(keys), cells_(cells), pos_(pos), capacity_(capacity) {}
 
   bool empty() const noexcept { return !has_front_ && size_ == 0; }
@@ -49,7 +50,7 @@ class OpenList {
 
   /// Lowers the key of a cell that is in the list. O(log n).
   [[gnu::always_inline]] inline void decrease(std::uint64_t key, Index cell) noexcept {
-    const Index slot = pos_[cell];
+    const auto slot = static_cast<Index>(pos_[cell]);
     if (slot == in_front) {
       front_key_ = key;
     } else if (has_front_ && key < front_key_) {
@@ -61,15 +62,23 @@ class OpenList {
     }
   }
 
-  /// Removes and returns the cell with the least key. O(1) from the front slot, else O(log n).
-  [[gnu::always_inline]] inline Index pop() noexcept {
+  /// Removes and returns the cell with the least key, and its key in `key`. O(1) from the
+  /// front slot, else O(log n).
+  [[gnu::always_inline]] inline Index pop(std::uint64_t& key) noexcept {
     if (has_front_) {
       has_front_ = false;
+      key = front_key_;
       return front_cell_;
     }
+    key = keys_[0];
     const Index top = cells_[0];
     if (--size_ > 0) refill_root(keys_[size_], cells_[size_]);
     return top;
+  }
+
+  /// The key of an open cell, from the slot pos holds for it. O(1).
+  [[gnu::always_inline]] inline std::uint64_t key_at(std::uint32_t slot) const noexcept {
+    return slot == in_front ? front_key_ : keys_[slot];
   }
 
  private:
@@ -82,7 +91,7 @@ class OpenList {
   void place(std::size_t i, std::uint64_t key, Index cell) noexcept {
     keys_[i] = key;
     cells_[i] = cell;
-    pos_[cell] = static_cast<Index>(i);
+    pos_[cell] = static_cast<std::uint32_t>(i);
   }
   void remove_slot(std::size_t i) noexcept {
     --size_;
@@ -146,7 +155,7 @@ class OpenList {
 
   std::uint64_t* keys_;
   Index* cells_;
-  Index* pos_;
+  std::uint32_t* pos_;
   std::size_t capacity_;
   std::size_t size_ = 0;
   std::uint64_t front_key_ = 0;

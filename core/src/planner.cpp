@@ -22,10 +22,12 @@ template <class H>
 
 // One step from the cell being expanded to a neighbour v: keep v if it is new this search or
 // cheaper than before; a closed cell reached more cheaply is reopened (the textbook listing's
-// "remove n' from closed and add it to open").
+// "remove n' from closed and add it to open"). A cell's word `gs` holds its g while it is
+// closed and its heap slot while it is open (the open list writes it); an open cell's g is its
+// key's low half, complemented.
 template <class H, class Index>
 struct Relax {
-  std::uint32_t* g;
+  std::uint32_t* gs;
   std::uint16_t* mark;
   detail::OpenList<Index>& open;
   std::uint16_t id;
@@ -39,13 +41,16 @@ struct Relax {
     const std::uint32_t gv = g_from + step_cost;  // no overflow: the caller checked g_from
     const std::uint16_t mv = mark[v];
     const bool seen = (mv >> 4) == id;
-    if (seen && gv >= g[v]) return;
     const bool in_open = seen && (mv & kClosedBit) == 0;
+    if (seen) {
+      const std::uint32_t word = gs[v];
+      const std::uint32_t g_old = in_open ? ~static_cast<std::uint32_t>(open.key_at(word)) : word;
+      if (gv >= g_old) return;
+    }
     if (!in_open && open.full()) {
       open_full = true;
       return;
     }
-    g[v] = gv;
     mark[v] = static_cast<std::uint16_t>((id << 4) | dir);
     const std::uint64_t key = key_of<H>(vx, vy, gv, goal, wq);
     // v < capacity <= BasicPlanner<Index>::max_cells: BasicFastAStar's static_assert.
@@ -157,29 +162,30 @@ PlanResult BasicPlanner<Index>::search(const GridView& grid, std::uint32_t start
   const std::uint32_t wq = weight_q8(options.weight);
   const std::uint16_t id = next_search_id();
   const auto open_mark = static_cast<std::uint16_t>(id << 4);
-  std::uint32_t* const g = g_;
+  std::uint32_t* const gs = gs_;
   std::uint16_t* const mark = mark_;
-  detail::OpenList<Index> open(keys_, slots_, pos_, open_capacity_);
+  detail::OpenList<Index> open(keys_, slots_, gs, open_capacity_);
 
-  g[start] = 0;
   mark[start] = open_mark;
   const CellXY start_xy = grid.cell(start);
   open.push(key_of<H>(start_xy.x, start_xy.y, 0, goal_xy, wq), static_cast<Index>(start));
-  Relax<H, Index> relax{g, mark, open, id, goal_xy, wq};
+  Relax<H, Index> relax{gs, mark, open, id, goal_xy, wq};
   const std::uint32_t budget = options.max_expansions != 0 ? options.max_expansions : 0xFFFFFFFFU;
   // Any step costs at most this, so a cell with g below kMaxExpandableG cannot overflow a neighbour.
   constexpr std::uint32_t kMaxExpandableG = 0xFFFFFFFFU - step::enter_cost(step::diagonal, cost::max_level);
   while (!open.empty()) {
-    const std::uint32_t u = open.pop();
+    std::uint64_t key_u;
+    const std::uint32_t u = open.pop(key_u);
     if (r.expansions == budget) {
       r.status = PlanStatus::budget_exhausted;
       return r;
     }
+    const auto gu = ~static_cast<std::uint32_t>(key_u);
+    gs[u] = gu;  // closed: its word holds g from now on
     mark[u] = static_cast<std::uint16_t>(mark[u] | kClosedBit);
     ++r.expansions;
     if (u == goal) break;
 
-    const std::uint32_t gu = g[u];
     std::uint32_t row;
     if constexpr (kDivide) {
       row = u / stride;
@@ -226,7 +232,7 @@ PlanResult BasicPlanner<Index>::search(const GridView& grid, std::uint32_t start
     return r;
   }
 
-  r.cost_units = g[goal];
+  r.cost_units = gs[goal];
   std::uint32_t cells_on_path = 1;
   for (std::uint32_t c = goal; c != start; c += back[mark[c] & kDirMask]) ++cells_on_path;
   r.path_cells = cells_on_path;

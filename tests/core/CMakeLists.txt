@@ -11,6 +11,7 @@ add_executable(core_tests
   test_limiter.cpp
   test_dstar_lite.cpp
   test_compact_planner.cpp   # the microcontroller variants against the originals
+  test_planner_fingerprint.cpp  # the answers before the one search, query by query
   test_compact_costmap.cpp
   test_swept_disc.cpp)
 # The tests' sonar ring is the 2DX's from the Pioneer robot table (static data over the core).

@@ -80,10 +80,10 @@ PlanStatus same_answer(A& a, B& b, const GridView& view, CellXY s, CellXY t, con
 
 }  // namespace
 
-TEST_CASE("compact planner: storage is 8 bytes per padded cell and 10 per open slot", "[compact]") {
+TEST_CASE("compact planner: storage is 6 bytes per padded cell and 10 per open slot", "[compact]") {
   using Paper = CompactFastAStar<60, 80, 256>;
   STATIC_REQUIRE(Paper::capacity == 62 * 82);
-  STATIC_REQUIRE(Paper::storage_bytes == 62 * 82 * 8 + 256 * 10);
+  STATIC_REQUIRE(Paper::storage_bytes == 62 * 82 * 6 + 256 * 10);
   // The arrays plus the algorithm's own state (pointers, counters, the two 1 KiB step tables).
   CHECK(sizeof(Paper) <= Paper::storage_bytes + sizeof(CompactPlannerBase) + alignof(Paper));
   CHECK(sizeof(Paper) < sizeof(FastAStar<60, 80, 256>));

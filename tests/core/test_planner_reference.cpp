@@ -147,8 +147,8 @@ TEST_CASE("reference: a planner of odd capacity plans like any other") {
   const auto r = odd_planner.plan(odd_grid.view(), {0, 0}, {48, 2}, PlanOptions{}, path);
   REQUIRE(r.status == PlanStatus::found);
   CHECK(r.cost_units == 46 * S + 2 * D);
-  CHECK(PlannerBase::bytes_per_cell + PlannerBase::bytes_per_open_slot == 22);
-  CHECK(FastAStar<49, 3>::storage_bytes == 51 * 5 * 22);
+  CHECK(PlannerBase::bytes_per_cell + PlannerBase::bytes_per_open_slot == 18);
+  CHECK(FastAStar<49, 3>::storage_bytes == 51 * 5 * 18);
 }
 
 TEST_CASE("reference: a small open list fills up and says so; a large enough one is exact") {
@@ -178,5 +178,5 @@ TEST_CASE("reference: a small open list fills up and says so; a large enough one
   r = tiny.plan(room.view(), {0, 0}, {3, 3}, PlanOptions{}, path);
   REQUIRE(r.status == PlanStatus::found);
   CHECK(r.cost_units == 3 * D);
-  CHECK(FastAStar<30, 30, 16>::storage_bytes == 32 * 32 * 10 + 16 * 12);
+  CHECK(FastAStar<30, 30, 16>::storage_bytes == 32 * 32 * 6 + 16 * 12);
 }

@@ -121,17 +121,17 @@ class BasicPlanner : public Planner {
   std::size_t capacity_cells() const noexcept final { return capacity_; }
   std::size_t open_capacity() const noexcept final { return open_capacity_; }
 
-  /// Bytes per padded cell: g (4), marker (2), heap slot of the cell (sizeof(Index)).
-  static constexpr std::size_t bytes_per_cell = sizeof(std::uint32_t) + sizeof(std::uint16_t) + sizeof(Index);
+  /// Bytes per padded cell: g or, while the cell is open, its heap slot (4), marker (2).
+  static constexpr std::size_t bytes_per_cell = sizeof(std::uint32_t) + sizeof(std::uint16_t);
   /// Bytes per open-list slot: key (8), cell (sizeof(Index)).
   static constexpr std::size_t bytes_per_open_slot = sizeof(std::uint64_t) + sizeof(Index);
   /// The most padded cells an Index can number (its largest value marks the front slot).
   static constexpr std::size_t max_cells = std::numeric_limits<Index>::max();
 
  protected:
-  BasicPlanner(std::uint32_t* g, std::uint16_t* mark, std::uint64_t* keys, Index* slots, Index* pos,
+  BasicPlanner(std::uint32_t* g_or_slot, std::uint16_t* mark, std::uint64_t* keys, Index* slots,
                std::size_t capacity, std::size_t open_capacity) noexcept
-      : g_(g), mark_(mark), keys_(keys), slots_(slots), pos_(pos), capacity_(capacity), open_capacity_(open_capacity) {}
+      : gs_(g_or_slot), mark_(mark), keys_(keys), slots_(slots), capacity_(capacity), open_capacity_(open_capacity) {}
   ~BasicPlanner() = default;
 
  private:
@@ -140,11 +140,10 @@ class BasicPlanner : public Planner {
                     PathSpan& path) noexcept;
   std::uint16_t next_search_id() noexcept;
 
-  std::uint32_t* g_;
+  std::uint32_t* gs_;    // per cell: g while closed, the heap slot while open (g is then in the key)
   std::uint16_t* mark_;  // (search id << 4) | closed << 3 | direction from the parent
   std::uint64_t* keys_;  // open list: key of each heap slot
   Index* slots_;         // open list: cell of each heap slot
-  Index* pos_;           // open list: heap slot of each open cell
   std::size_t capacity_;
   std::size_t open_capacity_;
   std::uint16_t search_id_ = 0;
@@ -165,8 +164,7 @@ namespace detail {
 template <class Index, std::size_t Cells, std::size_t OpenSlots>
 struct PlannerStorage {  // widest first, so no padding between the arrays
   std::array<std::uint64_t, OpenSlots> keys{};
-  std::array<std::uint32_t, Cells> g{};
-  std::array<Index, Cells> pos{};
+  std::array<std::uint32_t, Cells> g_or_slot{};
   std::array<Index, OpenSlots> slots{};
   std::array<std::uint16_t, Cells> mark{};
 };
@@ -198,11 +196,11 @@ class BasicFastAStar final
   /// O(capacity): zero-fills the storage. Allocates nothing.
   BasicFastAStar() noexcept
       : Storage(),
-        Base(Storage::g.data(), Storage::mark.data(), Storage::keys.data(), Storage::slots.data(), Storage::pos.data(),
-             capacity, OpenCapacity) {}
+        Base(Storage::g_or_slot.data(), Storage::mark.data(), Storage::keys.data(), Storage::slots.data(), capacity,
+             OpenCapacity) {}
 };
 
-/// FastAStar<MaxWidth, MaxHeight, OpenCapacity>: the fast A* with 32-bit cell indices, 10 bytes
+/// FastAStar<MaxWidth, MaxHeight, OpenCapacity>: the fast A* with 32-bit cell indices, 6 bytes
 /// per padded cell plus 12 per open slot.
 template <std::int32_t MaxWidth, std::int32_t MaxHeight,
           std::size_t OpenCapacity = Grid<MaxWidth, MaxHeight>::capacity_padded>
