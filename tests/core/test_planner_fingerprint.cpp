@@ -3,7 +3,7 @@
 // below are what main's FastAStar and CompactFastAStar (commit 787f518) gave for these exact
 // queries. A change in any status, cost, path cell or expansion count -- so also in the order
 // of expansions, which costs alone would not show -- changes them.
-#include <catch2/catch_test_macros.hpp>
+#include <catch2/catch.hpp>
 #include <string>
 #include <type_traits>
 
