@@ -9,6 +9,11 @@
 //    (w = 0 is Dijkstra, w = 1 A*, w > 1 weighted A*); closed cells are reopened when a cheaper
 //    route reaches them, so every admissible heuristic gives the optimal cost at w = 1 and a cost
 //    within w x optimal at w > 1.
+//  - per padded cell one 4-byte word (g while the cell is closed, its heap slot while it is
+//    open, when g is its key's low half) and the 2-byte marker; 8 + sizeof(Index) bytes per
+//    open-list slot;
+//  - one search (BasicPlanner<Index>, core/src/planner.cpp) for 32-bit cell indices
+//    (FastAStar) and 16-bit ones (CompactFastAStar, compact_planner.hpp), behind Planner.
 // Costs are integers (core/cost.hpp): a straight free step is 985 units, a diagonal 1393.
 #include <array>
 #include <cstddef>
