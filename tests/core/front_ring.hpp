@@ -1,6 +1,6 @@
 #pragma once
 // The Pioneer 2DX's front sonar ring (numbers 0..7 of its model in the robot table), the
-// ring the core's sonar tests place their sensors on.
+// ring the core's sonar tests place their sensors on, and its body, the one they drive.
 #include <span>
 
 #include "fastnav/core/geometry.hpp"
@@ -9,5 +9,7 @@
 namespace fastnav::core::test {
 
 inline std::span<const SonarMount> front_ring() { return pioneer::pioneer_2dx().robot.sonars.mounts().first(8); }
+/// The 2DX's body (radius 0.25 m, width 0.425 m), from the same table.
+inline const RobotBody& p2dx_body() { return pioneer::pioneer_2dx().robot.body; }
 
 }  // namespace fastnav::core::test

@@ -86,7 +86,7 @@ void update_both(const CellSpan& occ) {
 TEST_CASE("compact costmap: the same costs as Costmap after reset, on random maps and parameters", "[compact]") {
   Rng rng{314};
   const std::array<CostmapParams, 5> params{{
-      CostmapParams{},                 // the Pioneer: 0.25 m inscribed, 0.45 m band
+      CostmapParams::for_body(test::p2dx_body()),  // the Pioneer: 0.25 m inscribed, 0.45 m band
       CostmapParams{0.0F, 0.0F, 48},   // no inflation
       CostmapParams{0.25F, 0.25F, 10}, // no band
       CostmapParams{0.1F, 1.0F, 200},  // a wide, dear band
@@ -167,7 +167,7 @@ TEST_CASE("compact costmap: sonar episodes, bumper marks and forgotten discs, up
     const std::uint64_t box_seed = rng.next();
     boxes(cost::lethal, box_seed);
     REQUIRE(occupancy.reset(w, h));
-    const CostmapParams p{};
+    const CostmapParams p = CostmapParams::for_body(test::p2dx_body());
     REQUIRE(reference.reset(known.view(), frame, p) == CostmapStatus::ok);
     REQUIRE(compact.reset(known.view(), frame, p) == CostmapStatus::ok);
     for (int step = 0; step < 40; ++step) {

@@ -41,7 +41,7 @@ TEST_CASE("no-alloc: the compact planner and costmap allocate nothing", "[alloc]
 
   start_counting();
   std::construct_at(&planner);
-  const CostmapStatus reset = costmap.reset(known.view(), frame, CostmapParams{});
+  const CostmapStatus reset = costmap.reset(known.view(), frame, CostmapParams::for_body(test::p2dx_body()));
   const bool occupancy_reset = occupancy.reset(60, 80);
   PathSpan path = path_buffer.span();
   PlanOptions o;

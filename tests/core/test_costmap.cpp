@@ -17,7 +17,7 @@ OccupancyGrid<64, 64> occupancy;
 Costmap<64, 64> costmap;
 CellList<8192> occ_changes, cost_changes;
 const GridFrame frame{0.1F, Vec2::Zero()};
-const CostmapParams params{};  // inscribed 0.25 m, inflated 0.45 m, level 48
+const CostmapParams params = CostmapParams::for_body(test::p2dx_body());  // inscribed 0.25 m, inflated 0.45 m, level 48
 
 // The cost every cell should have, by brute force over every obstacle.
 Cost expected(CellXY c) {

@@ -11,7 +11,7 @@
 using namespace fastnav::core;
 
 namespace {
-const LimiterParams kDefaults{};
+const LimiterParams kDefaults = LimiterParams::for_body(test::p2dx_body());
 constexpr float kFront = 0.25F;  // the 250 mm disc's front
 
 /// One echo straight ahead, `d` beyond the front.
@@ -60,7 +60,7 @@ TEST_CASE("limiter: the box is the robot's width ahead of it; the nearest echo i
   CHECK(front_box_distance(inside, kDefaults) == Approx(0.7F - kFront));
 
   // The margin widens the box on both sides.
-  LimiterParams wide;
+  LimiterParams wide = kDefaults;
   wide.box_side_margin_m = 0.05F;
   CHECK(front_box_distance(outside, wide) == Approx(0.6F - kFront));
 

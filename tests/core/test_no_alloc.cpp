@@ -327,7 +327,7 @@ TEST_CASE("no-alloc: building and updating the costmap allocates nothing", "[all
   std::uint32_t flips = 0;
   start_counting();
   REQUIRE(occupancy.reset(80, 60));
-  REQUIRE(costmap.reset(known.view(), frame, CostmapParams{}) == CostmapStatus::ok);
+  REQUIRE(costmap.reset(known.view(), frame, CostmapParams::for_body(test::p2dx_body())) == CostmapStatus::ok);
   for (int sweep = 0; sweep < 30; ++sweep) {
     const Pose2 robot{Vec2{2.0F, 2.5F}, 0.0F};
     CellSpan occ = occ_changes.span();
@@ -381,7 +381,7 @@ TEST_CASE("no-alloc: path following and the safety actions allocate nothing", "[
   for (unsigned s = 0; s <= static_cast<unsigned>(FollowStatus::bad_params); ++s) (void)to_string(static_cast<FollowStatus>(s));
 
   const EchoPoints echoes = ring_echoes(test::front_ring(), readings);
-  const LimiterParams limits;
+  const LimiterParams limits = LimiterParams::for_body(test::p2dx_body());
   const float box_distance = front_box_distance(echoes.span(), limits);
   const float limited = forward_speed_limit(echoes.span(), 0.5F, limits);
   checksum += forward_speed_limit(echoes.span(), -0.2F, limits);

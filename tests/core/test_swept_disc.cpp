@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "front_ring.hpp"
 #include "fastnav/core/grid.hpp"
 #include "fastnav/core/swept_disc.hpp"
 
@@ -32,7 +33,7 @@ TEST_CASE("swept disc: straight at a wall, the free travel ends where the disc p
   Grid<60, 40> g;
   REQUIRE(g.resize(60, 40) == GridStatus::ok);
   for (std::int32_t y = 0; y < 40; ++y) g.set({20, y}, cost::lethal);  // x in [2.0, 2.1)
-  SweptDiscParams p;  // radius 0.25, margin 0.03, step 0.02, 1 m ahead
+  SweptDiscParams p = SweptDiscParams::for_body(test::p2dx_body());  // radius 0.25, margin 0.03, step 0.02, 1 m ahead
   // From x = 3.0 facing the wall, the disc's edge plus margin reaches x = 2.1 after 0.62 m.
   const Pose2 west{{3.0F, 2.0F}, kPi}, east{{3.0F, 2.0F}, 0.0F};
   const float free = free_travel_m(g.view(), kFrame, west, 0.3F, 0.0F, p);
@@ -49,7 +50,7 @@ TEST_CASE("swept disc: straight at a wall, the free travel ends where the disc p
 
 TEST_CASE("swept disc: an arc that swings into the wall is stopped, one that swings away is not") {
   const Grid<40, 40> g = walled(20);
-  SweptDiscParams p;
+  SweptDiscParams p = SweptDiscParams::for_body(test::p2dx_body());
   const Pose2 north{{1.45F, 1.0F}, kPi / 2.0F};  // beside the wall, heading along it
   const float straight = free_travel_m(g.view(), kFrame, north, 0.3F, 0.0F, p);
   CHECK(straight == Approx(p.max_length_m));
@@ -59,7 +60,7 @@ TEST_CASE("swept disc: an arc that swings into the wall is stopped, one that swi
 
 TEST_CASE("swept disc: a disc already overlapping a cell may move away or along, not deeper") {
   const Grid<40, 40> g = walled(20);
-  SweptDiscParams p;
+  SweptDiscParams p = SweptDiscParams::for_body(test::p2dx_body());
   const Vec2 close{1.8F, 2.0F};  // edge at 2.05: overlapping the wall's square
   CHECK(free_travel_m(g.view(), kFrame, {close, kPi}, 0.2F, 0.0F, p) == Approx(p.max_length_m));        // away
   CHECK(free_travel_m(g.view(), kFrame, {close, kPi / 2.0F}, 0.2F, 0.0F, p) == Approx(p.max_length_m)); // along
@@ -67,7 +68,7 @@ TEST_CASE("swept disc: a disc already overlapping a cell may move away or along,
 }
 
 TEST_CASE("swept disc: the stoppable speed brakes within the free room, after the latency") {
-  SweptDiscParams p;  // 0.3 m/s^2, 0.2 s
+  SweptDiscParams p = SweptDiscParams::for_body(test::p2dx_body());  // 0.3 m/s^2, 0.2 s
   CHECK(stoppable_speed(0.0F, p) == 0.0F);
   CHECK(stoppable_speed(-1.0F, p) == 0.0F);
   for (const float free : {0.05F, 0.2F, 0.72F, 1.0F}) {

@@ -83,7 +83,6 @@ int occupancy_eval_command(const OccupancyEvalArgs& args, const Platform& platfo
   auto occ_changes = std::make_unique<core::CellList<16384>>();
   auto cost_changes = std::make_unique<core::CellList<65536>>();
   occupancy->reset(width, height);
-  if (costmap->reset(known->view(), frame, core::CostmapParams{}) != core::CostmapStatus::ok) return 2;
   const core::SonarParams sonar;
   core::Random rng(args.seed);
   std::vector<double> micros;
@@ -94,6 +93,7 @@ int occupancy_eval_command(const OccupancyEvalArgs& args, const Platform& platfo
     std::fprintf(stderr, "fastnav occupancy-eval: this build has no Pioneer 2DX model\n");
     return 2;
   }
+  if (costmap->reset(known->view(), frame, core::CostmapParams::for_body(p2dx->body)) != core::CostmapStatus::ok) return 2;
   const core::SonarRing& ring = p2dx->sonars;
   auto sweep = [&](const core::Pose2& robot) {
     core::SonarReading readings[8];

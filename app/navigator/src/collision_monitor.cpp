@@ -10,8 +10,7 @@ namespace fastnav::nav::detail {
 Motion monitored(const Cycle& cycle, float v, float w) {
   const Profile& p = cycle.profile;
   if (!p.collision_monitor) return {v, w};
-  core::SweptDiscParams params;
-  params.robot_radius_m = cycle.robot.body.radius_m;
+  core::SweptDiscParams params = core::SweptDiscParams::for_body(cycle.robot.body);
   params.margin_m = p.monitor_margin_m;
   params.decel_mps2 = p.accel_mps2;
   // The wheels still carry the speed they have: a new turn rate swings that motion, so the

@@ -24,10 +24,7 @@ core::FollowerParams follower_params(const Profile& p) {
 }
 
 core::LimiterParams limiter_params(const Profile& p, const core::RobotBody& body) {
-  core::LimiterParams l;
-  l.robot_radius_m = body.radius_m;
-  l.robot_width_m = body.width_m;
-  l.robot_front_m = body.radius_m;  // the disc model, as the planner's
+  core::LimiterParams l = core::LimiterParams::for_body(body);  // the disc model, as the planner's
   l.stop_distance_m = p.stop_distance_m;
   l.slow_distance_m = p.slow_distance_m;
   l.slow_speed_mps = p.slow_speed_mps;

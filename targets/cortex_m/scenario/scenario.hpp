@@ -82,7 +82,7 @@ ScenarioReport run_paper_room(Planner& planner, Costmap& costmap, core::Occupanc
   core::PlanOptions options{};
   options.heuristic = core::Heuristic::euclidean;
   core::Random rng(kSonarSeed);
-  if (costmap.reset(known, frame, core::CostmapParams{}) != core::CostmapStatus::ok ||
+  if (costmap.reset(known, frame, core::CostmapParams::for_body(pioneer::pioneer_2dx().robot.body)) != core::CostmapStatus::ok ||
       !occupancy.reset(kRoomWidth, kRoomHeight)) {
     r.failed = core::PlanStatus::map_too_large;
     return r;

@@ -25,11 +25,21 @@ inline constexpr float kNoLimit = std::numeric_limits<float>::infinity();
 inline constexpr float kDecisionDistanceM1 = 0.050F;
 inline constexpr float kDecisionDistanceM2 = 0.225F;
 
-/// Defaults: ARIA's for the Pioneer 2DX (PROTOCOL.md), with the 250 mm disc model.
+/// Defaults: ARIA's for the Pioneer 2DX (PROTOCOL.md); the geometry comes from the robot's body.
 struct LimiterParams {
-  float robot_radius_m = 0.25F;
-  float robot_width_m = 0.425F;
-  float robot_front_m = 0.25F;       ///< x of the robot's front (the disc's radius)
+  /// The disc model of `body` (front = radius, as the planner's), the rest at ARIA's defaults.
+  /// O(1).
+  static LimiterParams for_body(const RobotBody& body) noexcept {
+    LimiterParams p;
+    p.robot_radius_m = body.radius_m;
+    p.robot_width_m = body.width_m;
+    p.robot_front_m = body.radius_m;
+    return p;
+  }
+  // The robot's geometry (RobotBody): no robot has a default.
+  float robot_radius_m = 0.0F;
+  float robot_width_m = 0.0F;
+  float robot_front_m = 0.0F;        ///< x of the robot's front (the disc's radius)
   float box_side_margin_m = 0.0F;    ///< added on each side of the box (ARIA: width ratio 1, none)
   float stop_distance_m = 0.25F;     ///< ArActionLimiterForwards, from the front
   float slow_distance_m = 1.0F;

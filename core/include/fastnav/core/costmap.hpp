@@ -12,12 +12,22 @@
 #include "fastnav/core/geometry.hpp"
 #include "fastnav/core/grid.hpp"
 #include "fastnav/core/occupancy.hpp"
+#include "fastnav/core/robot.hpp"
 
 namespace fastnav::core {
 
 struct CostmapParams {
-  float inscribed_radius_m = 0.25F;  ///< the Pioneer 2DX's radius: the centre cannot come closer
-  float inflation_radius_m = 0.45F;  ///< up to here a cost band keeps paths off the obstacles
+  /// Inscribed at the body's radius, the band `band_m` wider. O(1).
+  static CostmapParams for_body(const RobotBody& body, float band_m = 0.2F) noexcept {
+    CostmapParams p;
+    p.inscribed_radius_m = body.radius_m;
+    p.inflation_radius_m = body.radius_m + band_m;
+    return p;
+  }
+  // The radii come from the robot's body (for_body, or the navigator's profile): no robot has
+  // a default. Zero: no inflation.
+  float inscribed_radius_m = 0.0F;   ///< the centre cannot come closer to an obstacle
+  float inflation_radius_m = 0.0F;   ///< up to here a cost band keeps paths off the obstacles
   Cost inflated_level = 48;          ///< the band's cost level (entering costs 4x)
 };
 

@@ -7,11 +7,18 @@
 // Pure functions over a GridView; O(samples x window cells); nothing allocates.
 #include "fastnav/core/geometry.hpp"
 #include "fastnav/core/grid.hpp"
+#include "fastnav/core/robot.hpp"
 
 namespace fastnav::core {
 
 struct SweptDiscParams {
-  float robot_radius_m = 0.25F;
+  /// The disc of `body` (its radius), with the other fields at their defaults. O(1).
+  static SweptDiscParams for_body(const RobotBody& body) noexcept {
+    SweptDiscParams p;
+    p.robot_radius_m = body.radius_m;
+    return p;
+  }
+  float robot_radius_m = 0.0F;   ///< the robot's (RobotBody::radius_m): no robot has a default
   float margin_m = 0.03F;        ///< kept between the disc and a lethal cell
   float max_length_m = 1.0F;     ///< how far ahead the motion is checked
   float step_m = 0.02F;          ///< sample spacing along the motion

@@ -39,12 +39,7 @@ struct Profile {
   float inflation_margin_m = 0.35F;
   /// The cost band's level, and radii set outright (`inscribed_radius_m`, `inflation_radius_m`;
   /// 0: follow the robot's radius and the margins above).
-  core::CostmapParams costmap = [] {
-    core::CostmapParams c;
-    c.inscribed_radius_m = 0.0F;
-    c.inflation_radius_m = 0.0F;
-    return c;
-  }();
+  core::CostmapParams costmap{};
   /// The costmap parameters for a robot of this radius. O(1).
   core::CostmapParams costmap_for(float robot_radius_m) const {
     core::CostmapParams c = costmap;
