@@ -29,15 +29,18 @@ set(FASTNAV_MAPS_READER_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/load_text.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/load.cpp)
 
+include(maps_text.cmake)  # fastnav::maps_text: Moving AI, ARIA and the core frame
+set(_maps_other_readers ${FASTNAV_MAPS_READER_SOURCES})
+get_target_property(_maps_text_sources fastnav_maps_text SOURCES)
+list(REMOVE_ITEM _maps_other_readers ${_maps_text_sources})
 add_library(fastnav_maps STATIC
-  ${FASTNAV_MAPS_READER_SOURCES}
+  ${_maps_other_readers}
   src/write_ros_map.cpp
   src/write_image_map.cpp
-  src/write_movingai.cpp
-  src/core_grid.cpp)  # the core frame (Eigen): not a reader, so not in the fuzz targets' sources
+  src/write_movingai.cpp)
 add_library(fastnav::maps ALIAS fastnav_maps)
 target_include_directories(fastnav_maps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(fastnav_maps PUBLIC fastnav::core
+target_link_libraries(fastnav_maps PUBLIC fastnav::core fastnav::maps_text
   PRIVATE fastnav::png yaml-cpp PNG::PNG fastnav_netpbm fastnav_warnings)
 
 if(FASTNAV_BUILD_TESTS)

@@ -20,16 +20,7 @@ if(NOT TARGET fastnav::navigator)
 endif()
 if(NOT TARGET fastnav::cli_robot)
   # app/maps' readers that need no library (its CMakeLists finds libpng, yaml-cpp and netpbm).
-  set(_maps ${PROJECT_SOURCE_DIR}/app/maps)
-  add_library(fastnav_maps_text STATIC
-    ${_maps}/src/movingai.cpp
-    ${_maps}/src/aria_map.cpp
-    ${_maps}/src/load_text.cpp
-    ${_maps}/src/loaded_map.cpp
-    ${_maps}/src/core_grid.cpp
-    ${_maps}/src/file_bytes.cpp)
-  target_include_directories(fastnav_maps_text PUBLIC ${_maps}/include PRIVATE ${_maps}/src)
-  target_link_libraries(fastnav_maps_text PUBLIC fastnav::core PRIVATE fastnav_warnings)
+  include(${PROJECT_SOURCE_DIR}/app/maps/maps_text.cmake)
   include(${PROJECT_SOURCE_DIR}/app/cli/cli_robot.cmake)
   fastnav_add_cli_robot(MAP_READER known_map_text.cpp MAPS fastnav_maps_text)
 endif()
