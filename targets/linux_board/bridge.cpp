@@ -49,24 +49,24 @@ bool make_relay_endpoint(const std::string& text, const hal::Clock& clock, bool 
   out.wait_at_start = !exit_on_loss;
   if (const auto* s = std::get_if<bridge::SerialEndpoint>(&e)) {
     if (!posix::is_supported_baud(s->baud)) {  // the port's own message, at once
-      error = posix::open_serial(s->device, s->baud).error();
+      error = posix::open_serial(s->device, s->baud).error;
       return false;
     }
     out.open = [d = s->device, b = s->baud](hal::Micros) -> bridge::OpenedStream {
       auto port = posix::open_serial(d, b);
-      if (!port) return {nullptr, port.error(), {}, serial_error_is_permanent(d)};
-      return {std::move(port).value(), {}, {}};
+      if (!port) return {nullptr, port.error, {}, serial_error_is_permanent(d)};
+      return {std::move(*port.value), {}, {}};
     };
   } else if (const auto* t = std::get_if<bridge::TcpEndpoint>(&e)) {
     if (t->listen) {
       auto listener = posix::TcpListener::open(t->host, t->port);
       if (!listener) {
-        error = listener.error();
+        error = listener.error;
         return false;
       }
       std::fprintf(stderr, "fastnav bridge: %s listening on tcp %s:%u\n", text.c_str(), t->host.c_str(),
-                   unsigned{listener.value()->port()});
-      std::shared_ptr<posix::TcpListener> l(std::move(listener).value());
+                   unsigned{(*listener.value)->port()});
+      std::shared_ptr<posix::TcpListener> l(std::move(*listener.value));
       out.listener = true;
       out.wait_at_start = false;
       out.open = [l](hal::Micros timeout) -> bridge::OpenedStream { return {l->accept(timeout), {}, {}}; };
@@ -74,37 +74,37 @@ bool make_relay_endpoint(const std::string& text, const hal::Clock& clock, bool 
       out.reopen = true;  // as it always did, --exit-on-loss or not
       out.open = [h = t->host, p = t->port](hal::Micros timeout) -> bridge::OpenedStream {
         auto connection = posix::connect_tcp(h, p, timeout);
-        if (!connection) return {nullptr, connection.error(), {}};
-        return {std::move(connection).value(), {}, {}};
+        if (!connection) return {nullptr, connection.error, {}};
+        return {std::move(*connection.value), {}, {}};
       };
     }
   } else if (const auto* p = std::get_if<bridge::PtyEndpointAddress>(&e)) {
     auto pty = posix::PtyEndpoint::open(p->link);
     if (!pty) {
-      error = pty.error();
+      error = pty.error;
       return false;
     }
     std::fprintf(stderr, "fastnav bridge: %s serving pty %s -> %s\n", text.c_str(), p->link.c_str(),
-                 pty.value()->slave_path().c_str());
+                 (*pty.value)->slave_path().c_str());
     out.wait_at_start = false;
-    auto held = std::make_shared<std::unique_ptr<posix::PtyEndpoint>>(std::move(pty).value());
+    auto held = std::make_shared<std::unique_ptr<posix::PtyEndpoint>>(std::move(*pty.value));
     out.open = [held, text, link = p->link](hal::Micros) -> bridge::OpenedStream {
       if (*held) return {std::move(*held), {}, {}};
       auto again = posix::PtyEndpoint::open(link);  // a new pty at the same link
-      if (!again) return {nullptr, again.error(), {}};
+      if (!again) return {nullptr, again.error, {}};
       std::fprintf(stderr, "fastnav bridge: %s serving pty %s -> %s\n", text.c_str(), link.c_str(),
-                   again.value()->slave_path().c_str());
-      return {std::move(again).value(), {}, {}};
+                   (*again.value)->slave_path().c_str());
+      return {std::move(*again.value), {}, {}};
     };
   } else {
     if (exit_on_loss) {
       if (auto probe = open_link_bus(e); !probe) {  // the bus's own message, before the relay starts
-        error = probe.error();
+        error = probe.error;
         return false;
       }
     } else if (std::holds_alternative<bridge::CanEndpoint>(e)) {
       if (auto can = posix::socketcan_available(); !can) {  // no AF_CAN: waiting would not help
-        error = "can " + std::get<bridge::CanEndpoint>(e).interface + ": " + can.error();
+        error = "can " + std::get<bridge::CanEndpoint>(e).interface + ": " + can.error;
         return false;
       }
     }
@@ -269,25 +269,25 @@ cli::OpenedTelemetry open_telemetry(const std::string& text) {
     o.filters = ids(c->tx_id, c->extended);
     auto bus = posix::SocketCanBus::open(c->interface, o);
     if (!bus) {
-      out.error = bus.error();
+      out.error = bus.error;
       return out;
     }
-    out.source = std::make_unique<HostTelemetrySource>(std::move(bus).value(), nullptr, c->tx_id, c->extended);
+    out.source = std::make_unique<HostTelemetrySource>(std::move(*bus.value), nullptr, c->tx_id, c->extended);
   } else if (const auto* u = std::get_if<bridge::UdpCanEndpoint>(&*parsed.value)) {
     auto bus = posix::UdpCanBus::open(u->local_port, u->peer_port, ids(u->tx_id, u->extended));
     if (!bus) {
-      out.error = bus.error();
+      out.error = bus.error;
       return out;
     }
-    out.source = std::make_unique<HostTelemetrySource>(std::move(bus).value(), nullptr, u->tx_id, u->extended);
+    out.source = std::make_unique<HostTelemetrySource>(std::move(*bus.value), nullptr, u->tx_id, u->extended);
   } else {
     const auto& t = std::get<bridge::TcpEndpoint>(*parsed.value);
     auto stream = posix::connect_tcp(t.host, t.port, kOpenTimeout);
     if (!stream) {
-      out.error = stream.error();
+      out.error = stream.error;
       return out;
     }
-    std::unique_ptr<hal::ByteStream> s = std::move(stream).value();
+    std::unique_ptr<hal::ByteStream> s = std::move(*stream.value);
     auto bus = std::make_unique<bridge::StreamCanBus>(*s);
     out.source = std::make_unique<HostTelemetrySource>(std::move(bus), std::move(s), bridge::kDefaultTelemetryId, false);
   }

@@ -36,20 +36,20 @@ bridge::LinkStats link_stats(const bridge::CanByteStream& s) {
 }  // namespace
 
 /// Opens the CAN bus of a can: or udpcan: link endpoint, receiving only its RX id.
-posix::Result<std::unique_ptr<hal::CanBus>> open_link_bus(const bridge::LinkEndpoint& e) {
-  using R = posix::Result<std::unique_ptr<hal::CanBus>>;
+hal::Result<std::unique_ptr<hal::CanBus>> open_link_bus(const bridge::LinkEndpoint& e) {
+  using R = hal::Result<std::unique_ptr<hal::CanBus>>;
   if (const auto* c = std::get_if<bridge::CanEndpoint>(&e)) {
     posix::SocketCanOptions o;
     o.filters = std::vector<hal::CanFilter>{hal::CanFilter::exact(c->rx_id, c->extended)};
     o.error_classes = posix::kAllCanErrors;
     auto bus = posix::SocketCanBus::open(c->interface, o);
-    if (!bus) return R::failure(bus.error());
-    return R::success(std::move(bus).value());
+    if (!bus) return R::failure(bus.error);
+    return R::success(std::move(*bus.value));
   }
   const auto& u = std::get<bridge::UdpCanEndpoint>(e);
   auto bus = posix::UdpCanBus::open(u.local_port, u.peer_port, std::vector<hal::CanFilter>{hal::CanFilter::exact(u.rx_id, u.extended)});
-  if (!bus) return R::failure(bus.error());
-  return R::success(std::move(bus).value());
+  if (!bus) return R::failure(bus.error);
+  return R::success(std::move(*bus.value));
 }
 
 bool is_can_link(const bridge::LinkEndpoint& e) {
@@ -59,11 +59,11 @@ bool is_can_link(const bridge::LinkEndpoint& e) {
 /// Opens a CAN link endpoint as a byte stream (the bus inside).
 bridge::OpenedStream open_can_link(const bridge::LinkEndpoint& e, const hal::Clock& clock) {
   auto bus = open_link_bus(e);
-  if (!bus) return {nullptr, bus.error(), {}};
+  if (!bus) return {nullptr, bus.error, {}};
   bridge::CanStreamOptions o;
   if (const auto* c = std::get_if<bridge::CanEndpoint>(&e)) o = can_stream_options(c->tx_id, c->rx_id, c->extended);
   if (const auto* u = std::get_if<bridge::UdpCanEndpoint>(&e)) o = can_stream_options(u->tx_id, u->rx_id, u->extended);
-  auto stream = std::make_unique<bridge::CanByteStream>(std::move(bus).value(), clock, o);
+  auto stream = std::make_unique<bridge::CanByteStream>(std::move(*bus.value), clock, o);
   const bridge::CanByteStream* raw = stream.get();
   return {std::move(stream), {}, [raw] { return link_stats(*raw); }};
 }

@@ -12,7 +12,7 @@
 #include "fastnav/cli/platform.hpp"
 #include "fastnav/hal/can_bus.hpp"
 #include "fastnav/hal/time.hpp"
-#include "fastnav/posix/result.hpp"
+#include "fastnav/hal/result.hpp"
 
 namespace fastnav::linux_board {
 
@@ -20,7 +20,7 @@ namespace fastnav::linux_board {
 inline constexpr hal::Micros kOpenTimeout = 3 * hal::kMicrosPerSecond;
 
 /// Opens the CAN bus of a can: or udpcan: link endpoint, receiving only its RX id.
-posix::Result<std::unique_ptr<hal::CanBus>> open_link_bus(const bridge::LinkEndpoint& e);
+hal::Result<std::unique_ptr<hal::CanBus>> open_link_bus(const bridge::LinkEndpoint& e);
 /// Whether `e` is a can: or udpcan: endpoint.
 bool is_can_link(const bridge::LinkEndpoint& e);
 /// Opens a CAN link endpoint as a byte stream (the bus inside), with its link counters.

@@ -91,7 +91,7 @@ cli::OpenedRobot open_pioneer(const std::string& text, const cli::RobotChoice& c
     const bridge::LinkEndpoint where = *parsed.value;
     // A clear error now rather than five silent reconnects later.
     if (auto probe = open_link_bus(where); !probe) {
-      out.error = probe.error();
+      out.error = probe.error;
       return out;
     }
     can_stats = std::make_shared<std::function<bridge::LinkStats()>>();
@@ -103,15 +103,15 @@ cli::OpenedRobot open_pioneer(const std::string& text, const cli::RobotChoice& c
   } else {
     auto address = posix::parse_robot_address(text);
     if (!address) {
-      out.error = address.error();
+      out.error = address.error;
       out.bad_address = true;
       return out;
     }
-    const posix::RobotAddress where = address.value();
+    const posix::RobotAddress where = (*address.value);
     opener = [where]() -> pioneer::OpenedLink {
       auto link = posix::open_robot_link(where, kOpenTimeout);
-      if (!link) return {nullptr, link.error()};
-      return {std::move(link).value(), {}};
+      if (!link) return {nullptr, link.error};
+      return {std::move(*link.value), {}};
     };
     // ARIA's radio-modem string: harmless for a robot (it skips bytes before a header) and
     // needed by the serial-to-radio bridges some Pioneers carry.

@@ -24,30 +24,30 @@ bool make_telemetry_output(const std::string& text, bridge::TelemetryOutput& out
     o.filters = std::vector<hal::CanFilter>{};  // it only sends
     auto bus = posix::SocketCanBus::open(c->interface, o);
     if (!bus) {
-      error = bus.error();
+      error = bus.error;
       return false;
     }
-    out.bus = std::move(bus).value();
+    out.bus = std::move(*bus.value);
     out.base_id = c->tx_id;
     out.extended = c->extended;
   } else if (const auto* u = std::get_if<bridge::UdpCanEndpoint>(&*parsed.value)) {
     auto bus = posix::UdpCanBus::open(u->local_port, u->peer_port, std::vector<hal::CanFilter>{});
     if (!bus) {
-      error = bus.error();
+      error = bus.error;
       return false;
     }
-    out.bus = std::move(bus).value();
+    out.bus = std::move(*bus.value);
     out.base_id = u->tx_id;
     out.extended = u->extended;
   } else {
     const auto& t = std::get<bridge::TcpEndpoint>(*parsed.value);
     auto listener = posix::TcpListener::open(t.host, t.port);
     if (!listener) {
-      error = listener.error();
+      error = listener.error;
       return false;
     }
-    std::fprintf(stderr, "%s: telemetry listening on tcp %s:%u\n", who, t.host.c_str(), unsigned{listener.value()->port()});
-    std::shared_ptr<posix::TcpListener> l(std::move(listener).value());
+    std::fprintf(stderr, "%s: telemetry listening on tcp %s:%u\n", who, t.host.c_str(), unsigned{(*listener.value)->port()});
+    std::shared_ptr<posix::TcpListener> l(std::move(*listener.value));
     out.accept = [l](hal::Micros timeout) -> bridge::OpenedStream { return {l->accept(timeout), {}, {}}; };
   }
   return true;

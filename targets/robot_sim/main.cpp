@@ -110,16 +110,16 @@ int main(int argc, char** argv) {
 
   if (o.link == robot_sim::Options::Link::tcp) {
     auto listener = posix::TcpListener::open(o.tcp_host, o.tcp_port);
-    if (!listener) return fail(1, "fastnav-robot-sim: " + listener.error());
-    std::printf("fastnav-robot-sim: listening on tcp %s:%u\n", o.tcp_host.c_str(), unsigned{listener.value()->port()});
+    if (!listener) return fail(1, "fastnav-robot-sim: " + listener.error);
+    std::printf("fastnav-robot-sim: listening on tcp %s:%u\n", o.tcp_host.c_str(), unsigned{(*listener.value)->port()});
     std::fflush(stdout);
-    robot_sim::serve_tcp(*listener.value(), model, settings);
+    robot_sim::serve_tcp(*(*listener.value), model, settings);
   } else {
     auto pty = posix::PtyEndpoint::open(o.pty_link);
-    if (!pty) return fail(1, "fastnav-robot-sim: " + pty.error());
-    std::printf("fastnav-robot-sim: serving pty %s -> %s\n", o.pty_link.c_str(), pty.value()->slave_path().c_str());
+    if (!pty) return fail(1, "fastnav-robot-sim: " + pty.error);
+    std::printf("fastnav-robot-sim: serving pty %s -> %s\n", o.pty_link.c_str(), (*pty.value)->slave_path().c_str());
     std::fflush(stdout);
-    robot_sim::serve_pty(*pty.value(), model, settings);
+    robot_sim::serve_pty(*(*pty.value), model, settings);
   }  // the endpoint's destructor removes the symlink
   // The ground truth at the end, for whoever checks a run from outside (tests, scripts).
   const core::Pose2 truth = model.true_pose();

@@ -57,8 +57,8 @@ TEST_CASE("bridge link: PioneerBase drives the emulator through TCP <-> CAN (ISO
   robot.reopen = true;
   robot.open = [port = server->port()](hal::Micros timeout) -> bridge::OpenedStream {
     auto s = posix::connect_tcp("127.0.0.1", port, timeout);
-    if (!s) return {nullptr, s.error(), {}};
-    return {std::move(s).value(), {}, {}};
+    if (!s) return {nullptr, s.error, {}};
+    return {std::move(*s.value), {}, {}};
   };
   bridge::RelayEndpoint can;
   can.name = "can:loopback:0x601:0x600";
@@ -122,9 +122,9 @@ TEST_CASE("bridge link: the bridge restarts, the client reports the fault and re
   robot.reopen = true;
   robot.open = [&, port = server->port()](hal::Micros timeout) -> bridge::OpenedStream {
     auto s = posix::connect_tcp("127.0.0.1", port, timeout);
-    if (!s) return {nullptr, s.error(), {}};
+    if (!s) return {nullptr, s.error, {}};
     ++opens;
-    return {std::move(s).value(), {}, {}};
+    return {std::move(*s.value), {}, {}};
   };
   bridge::RelayEndpoint can;
   can.name = "can";

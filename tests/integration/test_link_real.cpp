@@ -29,16 +29,16 @@ const posix::MonotonicClock kClock;
 pioneer::LinkOpener tcp_opener(std::uint16_t port) {
   return [port]() -> pioneer::OpenedLink {
     auto s = posix::connect_tcp("127.0.0.1", port, kMicrosPerSecond);
-    if (!s) return {nullptr, s.error()};
-    return {std::move(s).value(), {}};
+    if (!s) return {nullptr, s.error};
+    return {std::move(*s.value), {}};
   };
 }
 
 pioneer::LinkOpener serial_opener(const std::string& path) {
   return [path]() -> pioneer::OpenedLink {
     auto s = posix::open_serial(path, 9600);
-    if (!s) return {nullptr, s.error()};
-    return {std::move(s).value(), {}};
+    if (!s) return {nullptr, s.error};
+    return {std::move(*s.value), {}};
   };
 }
 

@@ -44,9 +44,9 @@ const posix::MonotonicClock kClock;
 
 std::unique_ptr<posix::SocketCanBus> open_bus(const std::string& name, posix::SocketCanOptions o = {}) {
   auto bus = posix::SocketCanBus::open(name, o);
-  INFO(bus.error());
+  INFO(bus.error);
   REQUIRE(bus);
-  return std::move(bus).value();
+  return std::move(*bus.value);
 }
 
 hal::CanFrame frame(std::uint32_t id, std::initializer_list<std::uint8_t> data, bool extended = false) {
@@ -246,7 +246,7 @@ TEST_CASE("vcan: an interface that is down or goes away: clear errors, closed, n
   REQUIRE(std::system("ip link add dev vcan9 type vcan") == 0);
   auto down = posix::SocketCanBus::open("vcan9");
   REQUIRE_FALSE(down);
-  CHECK(down.error() == "can vcan9: interface is down (ip link set up vcan9)");
+  CHECK(down.error == "can vcan9: interface is down (ip link set up vcan9)");
   REQUIRE(std::system("ip link set up vcan9") == 0);
   auto bus = open_bus("vcan9");
   REQUIRE(std::system("ip link delete vcan9") == 0);
@@ -257,7 +257,7 @@ TEST_CASE("vcan: an interface that is down or goes away: clear errors, closed, n
   CHECK(bus->send(frame(1, {1}), 0).status == hal::IoStatus::closed);
   auto gone = posix::SocketCanBus::open("vcan9");
   REQUIRE_FALSE(gone);
-  CHECK(gone.error().find("can vcan9: no such network interface") == 0);
+  CHECK(gone.error.find("can vcan9: no such network interface") == 0);
 }
 
 TEST_CASE("vcan: ISO-TP byte streams both ways at once over vcan1, with the throughput") {
@@ -426,8 +426,8 @@ TEST_CASE("vcan: SocketCAN open errors on a kernel that has it") {
   CHECK(posix::socketcan_available());
   auto missing = posix::SocketCanBus::open("nosuchcan0");
   REQUIRE_FALSE(missing);
-  CHECK(missing.error().find("can nosuchcan0: no such network interface") == 0);
+  CHECK(missing.error.find("can nosuchcan0: no such network interface") == 0);
   auto lo = posix::SocketCanBus::open("lo");
   REQUIRE_FALSE(lo);
-  CHECK(lo.error() == "can lo: not a CAN interface");
+  CHECK(lo.error == "can lo: not a CAN interface");
 }

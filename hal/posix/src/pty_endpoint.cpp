@@ -17,7 +17,7 @@
 namespace fastnav::posix {
 namespace {
 
-using R = Result<std::unique_ptr<PtyEndpoint>>;
+using R = hal::Result<std::unique_ptr<PtyEndpoint>>;
 
 // Where `link` points, or empty if it is not a readable symlink.
 std::string symlink_target(const std::string& link) {

@@ -10,7 +10,7 @@
 namespace fastnav::posix {
 namespace {
 
-using ParseResult = Result<RobotAddress>;
+using ParseResult = hal::Result<RobotAddress>;
 
 constexpr std::string_view kTcpScheme = "tcp";
 constexpr std::string_view kSerialScheme = "serial";
@@ -91,7 +91,7 @@ class Parser {
 
 }  // namespace
 
-Result<RobotAddress> parse_robot_address(std::string_view text) noexcept {
+hal::Result<RobotAddress> parse_robot_address(std::string_view text) noexcept {
   try {
     return Parser(text).parse();
   } catch (...) {
@@ -112,19 +112,19 @@ std::string to_string(const RobotAddress& address) noexcept {
   }
 }
 
-Result<std::unique_ptr<hal::ByteStream>> open_robot_link(const RobotAddress& address,
+hal::Result<std::unique_ptr<hal::ByteStream>> open_robot_link(const RobotAddress& address,
                                                          hal::Micros timeout_us) noexcept {
-  using R = Result<std::unique_ptr<hal::ByteStream>>;
+  using R = hal::Result<std::unique_ptr<hal::ByteStream>>;
   try {
     if (const auto* tcp = std::get_if<TcpAddress>(&address)) {
       auto opened = connect_tcp(tcp->host, tcp->port, timeout_us);
-      if (!opened) return R::failure(opened.error());
-      return R::success(std::move(opened).value());
+      if (!opened) return R::failure(opened.error);
+      return R::success(std::move(*opened.value));
     }
     const auto& serial = std::get<SerialAddress>(address);
     auto opened = open_serial(serial.device, serial.baud);
-    if (!opened) return R::failure(opened.error());
-    return R::success(std::move(opened).value());
+    if (!opened) return R::failure(opened.error);
+    return R::success(std::move(*opened.value));
   } catch (...) {
     return R::failure("out of memory");
   }

@@ -15,8 +15,8 @@
 namespace fastnav::posix {
 namespace {
 
-Result<std::unique_ptr<SerialPort>> open_serial_unguarded(const std::string& path, int baud) {
-  using R = Result<std::unique_ptr<SerialPort>>;
+hal::Result<std::unique_ptr<SerialPort>> open_serial_unguarded(const std::string& path, int baud) {
+  using R = hal::Result<std::unique_ptr<SerialPort>>;
   const std::string prefix = "serial " + path + ": ";
   const auto speed = detail::speed_for_baud(baud);
   if (!speed) {
@@ -64,11 +64,11 @@ SerialPort::SerialPort(int fd, std::string path, int baud) noexcept
 
 void SerialPort::discard_input() noexcept { ::tcflush(native_handle(), TCIFLUSH); }
 
-Result<std::unique_ptr<SerialPort>> open_serial(const std::string& path, int baud) noexcept {
+hal::Result<std::unique_ptr<SerialPort>> open_serial(const std::string& path, int baud) noexcept {
   try {
     return open_serial_unguarded(path, baud);
   } catch (...) {
-    return Result<std::unique_ptr<SerialPort>>::failure("out of memory");
+    return hal::Result<std::unique_ptr<SerialPort>>::failure("out of memory");
   }
 }
 

@@ -20,7 +20,7 @@ namespace {
 
 using hal::IoResult;
 using hal::IoStatus;
-using R = Result<std::unique_ptr<SocketCanBus>>;
+using R = hal::Result<std::unique_ptr<SocketCanBus>>;
 
 std::string socket_error(int sys_errno) {
   if (sys_errno == EAFNOSUPPORT) {
@@ -181,13 +181,13 @@ IoResult SocketCanBus::receive(hal::CanFrame& frame, hal::Micros timeout_us) noe
   }
 }
 
-Result<bool> socketcan_available() noexcept {
+hal::Result<bool> socketcan_available() noexcept {
   try {
     detail::UniqueFd fd(open_raw_socket());
-    if (!fd.valid()) return Result<bool>::failure(socket_error(errno));
-    return Result<bool>::success(true);
+    if (!fd.valid()) return hal::Result<bool>::failure(socket_error(errno));
+    return hal::Result<bool>::success(true);
   } catch (...) {
-    return Result<bool>::failure("out of memory");
+    return hal::Result<bool>::failure("out of memory");
   }
 }
 

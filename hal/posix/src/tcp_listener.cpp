@@ -15,7 +15,7 @@
 namespace fastnav::posix {
 namespace {
 
-using R = Result<std::unique_ptr<TcpListener>>;
+using R = hal::Result<std::unique_ptr<TcpListener>>;
 
 constexpr int kBacklog = 8;
 

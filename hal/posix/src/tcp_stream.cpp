@@ -14,7 +14,7 @@
 namespace fastnav::posix {
 namespace {
 
-using R = Result<std::unique_ptr<TcpStream>>;
+using R = hal::Result<std::unique_ptr<TcpStream>>;
 
 // One non-blocking connect to one resolved address: 0 when connected, else the errno.
 int connect_one(const addrinfo& address, const detail::Deadline& deadline, detail::UniqueFd& out) {

@@ -20,7 +20,7 @@ namespace {
 
 using hal::IoResult;
 using hal::IoStatus;
-using R = Result<std::unique_ptr<UdpCanBus>>;
+using R = hal::Result<std::unique_ptr<UdpCanBus>>;
 
 static_assert(sizeof(can_frame) == 16, "SocketCAN's classic frame is 16 bytes");
 

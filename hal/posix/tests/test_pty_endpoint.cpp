@@ -18,9 +18,9 @@ namespace {
 
 std::unique_ptr<PtyEndpoint> open_pty(const std::string& link) {
   auto opened = PtyEndpoint::open(link);
-  INFO(opened.error());
+  INFO(opened.error);
   REQUIRE(opened.ok());
-  return std::move(opened).value();
+  return std::move(*opened.value);
 }
 
 std::string first_line(const std::string& path) {
@@ -44,7 +44,7 @@ TEST_CASE("pty: the link is created to the slave and removed with the endpoint",
   // A client opens the link just as it opens a serial device.
   auto port = open_serial(link, 9600);
   REQUIRE(port.ok());
-  REQUIRE(port.value()->write(bytes_of("SYNC"), kGenerous).ok());
+  REQUIRE((*port.value)->write(bytes_of("SYNC"), kGenerous).ok());
   CHECK(read_exactly(*pty, 4) == bytes_of("SYNC"));
 
   pty.reset();
@@ -65,7 +65,7 @@ TEST_CASE("pty: a regular file at the link is not overwritten", "[posix][pty]") 
   std::ofstream(link) << "keep me";
   const auto opened = PtyEndpoint::open(link);
   REQUIRE_FALSE(opened.ok());
-  CHECK(opened.error() == "pty " + link + ": exists and is not a symlink, not replacing it");
+  CHECK(opened.error == "pty " + link + ": exists and is not a symlink, not replacing it");
   CHECK_FALSE(fs::is_symlink(link));
   CHECK(first_line(link) == "keep me");
 }
@@ -73,7 +73,7 @@ TEST_CASE("pty: a regular file at the link is not overwritten", "[posix][pty]") 
 TEST_CASE("pty: a link in a missing directory is refused with the reason", "[posix][pty]") {
   const auto opened = PtyEndpoint::open("/nonexistent-fastnav-dir/robot");
   REQUIRE_FALSE(opened.ok());
-  CHECK(opened.error() == "pty /nonexistent-fastnav-dir/robot: No such file or directory");
+  CHECK(opened.error == "pty /nonexistent-fastnav-dir/robot: No such file or directory");
 }
 
 TEST_CASE("pty: a link taken over by someone else is left in place", "[posix][pty]") {
@@ -97,7 +97,7 @@ TEST_CASE("pty: with no client the master reads time out, never closed", "[posix
   {
     auto port = open_serial(pty->slave_path(), 9600);
     REQUIRE(port.ok());
-    REQUIRE(port.value()->write(bytes_of("hi"), kGenerous).ok());
+    REQUIRE((*port.value)->write(bytes_of("hi"), kGenerous).ok());
     CHECK(read_exactly(*pty, 2) == bytes_of("hi"));
   }
   CHECK(pty->read(buffer, 50 * kMicrosPerMilli).status == IoStatus::timeout);
@@ -107,14 +107,14 @@ TEST_CASE("pty: with no client the master reads time out, never closed", "[posix
   auto next = open_serial(pty->slave_path(), 9600);
   REQUIRE(next.ok());
   REQUIRE(pty->write(bytes_of("again"), kGenerous).ok());
-  CHECK(read_exactly(*next.value(), 5) == bytes_of("again"));
+  CHECK(read_exactly(*(*next.value), 5) == bytes_of("again"));
 }
 
 TEST_CASE("pty: discard_input on the master drops what the client sent", "[posix][pty]") {
   auto pty = open_pty("");
   auto port = open_serial(pty->slave_path(), 9600);
   REQUIRE(port.ok());
-  REQUIRE(port.value()->write(bytes_of("stale"), kGenerous).ok());
+  REQUIRE((*port.value)->write(bytes_of("stale"), kGenerous).ok());
   REQUIRE(wait_readable(pty->native_handle()));
   pty->discard_input();
   std::array<std::uint8_t, 16> buffer{};

@@ -13,15 +13,15 @@ namespace {
 
 RobotAddress parsed(std::string_view text) {
   auto result = parse_robot_address(text);
-  INFO(result.error());
+  INFO(result.error);
   REQUIRE(result.ok());
-  return result.value();
+  return (*result.value);
 }
 
 std::string refusal(std::string_view text) {
   const auto result = parse_robot_address(text);
   REQUIRE_FALSE(result.ok());
-  return result.error();
+  return result.error;
 }
 
 std::string message(std::string_view text, std::string_view reason) {
@@ -88,27 +88,27 @@ TEST_CASE("robot address: open_robot_link opens either kind of link", "[posix][a
   SECTION("tcp") {
     auto listener = TcpListener::open("127.0.0.1", 0);
     REQUIRE(listener.ok());
-    const auto text = "tcp:127.0.0.1:" + std::to_string(listener.value()->port());
+    const auto text = "tcp:127.0.0.1:" + std::to_string((*listener.value)->port());
     auto link = open_robot_link(parsed(text), kGenerous);
-    INFO(link.error());
+    INFO(link.error);
     REQUIRE(link.ok());
-    auto robot = listener.value()->accept(kGenerous);
+    auto robot = (*listener.value)->accept(kGenerous);
     REQUIRE(robot != nullptr);
-    REQUIRE(link.value()->write(bytes_of("SYNC0"), kGenerous).ok());
+    REQUIRE((*link.value)->write(bytes_of("SYNC0"), kGenerous).ok());
     CHECK(read_exactly(*robot, 5) == bytes_of("SYNC0"));
   }
   SECTION("serial") {
     auto pty = PtyEndpoint::open("");
     REQUIRE(pty.ok());
-    auto link = open_robot_link(parsed("serial:" + pty.value()->slave_path() + "@19200"), kGenerous);
-    INFO(link.error());
+    auto link = open_robot_link(parsed("serial:" + (*pty.value)->slave_path() + "@19200"), kGenerous);
+    INFO(link.error);
     REQUIRE(link.ok());
-    REQUIRE(pty.value()->write(bytes_of("SYNC1"), kGenerous).ok());
-    CHECK(read_exactly(*link.value(), 5) == bytes_of("SYNC1"));
+    REQUIRE((*pty.value)->write(bytes_of("SYNC1"), kGenerous).ok());
+    CHECK(read_exactly(*(*link.value), 5) == bytes_of("SYNC1"));
   }
   SECTION("failures carry the opener's message") {
     const auto link = open_robot_link(parsed("serial:/dev/ttyUSB-fastnav-missing"), kGenerous);
     REQUIRE_FALSE(link.ok());
-    CHECK(link.error() == "serial /dev/ttyUSB-fastnav-missing: No such file or directory");
+    CHECK(link.error == "serial /dev/ttyUSB-fastnav-missing: No such file or directory");
   }
 }

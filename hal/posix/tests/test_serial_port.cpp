@@ -26,14 +26,14 @@ namespace {
 std::unique_ptr<PtyEndpoint> make_pty() {
   auto opened = PtyEndpoint::open("");
   REQUIRE(opened.ok());
-  return std::move(opened).value();
+  return std::move(*opened.value);
 }
 
 std::unique_ptr<SerialPort> open_port(const std::string& path, int baud = 9600) {
   auto opened = open_serial(path, baud);
-  INFO(opened.error());
+  INFO(opened.error);
   REQUIRE(opened.ok());
-  return std::move(opened).value();
+  return std::move(*opened.value);
 }
 
 // Interrupts the test thread's blocking calls with SIGALRM every 10 ms (no SA_RESTART).
@@ -109,7 +109,7 @@ TEST_CASE("serial port: an unsupported baud is refused, naming the accepted ones
   auto pty = make_pty();
   const auto opened = open_serial(pty->slave_path(), 12345);
   REQUIRE_FALSE(opened.ok());
-  CHECK(opened.error() == "serial " + pty->slave_path() +
+  CHECK(opened.error == "serial " + pty->slave_path() +
                               ": unsupported baud 12345 (9600, 19200, 38400, 57600, 115200)");
   CHECK_FALSE(is_supported_baud(12345));
   CHECK_FALSE(is_supported_baud(0));
@@ -119,13 +119,13 @@ TEST_CASE("serial port: an unsupported baud is refused, naming the accepted ones
 TEST_CASE("serial port: a missing device names the path and the reason", "[posix][serial]") {
   const auto opened = open_serial("/dev/ttyUSB-fastnav-missing", 9600);
   REQUIRE_FALSE(opened.ok());
-  CHECK(opened.error() == "serial /dev/ttyUSB-fastnav-missing: No such file or directory");
+  CHECK(opened.error == "serial /dev/ttyUSB-fastnav-missing: No such file or directory");
 }
 
 TEST_CASE("serial port: a file that is not a tty is refused", "[posix][serial]") {
   const auto opened = open_serial("/dev/null", 9600);
   REQUIRE_FALSE(opened.ok());
-  CHECK(opened.error() == "serial /dev/null: Inappropriate ioctl for device");
+  CHECK(opened.error == "serial /dev/null: Inappropriate ioctl for device");
 }
 
 TEST_CASE("serial port: a vanished device reads and writes closed, not a hang", "[posix][serial]") {

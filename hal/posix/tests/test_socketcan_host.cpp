@@ -30,28 +30,28 @@ TEST_CASE("socketcan: on a kernel without AF_CAN opening fails with a clear mess
   if (answer == EAFNOSUPPORT) {
     const auto bus = fastnav::posix::SocketCanBus::open("vcan0");
     REQUIRE_FALSE(bus);
-    CHECK(bus.error().find("can vcan0: SocketCAN is not available on this kernel (AF_CAN: Address family not supported") == 0);
+    CHECK(bus.error.find("can vcan0: SocketCAN is not available on this kernel (AF_CAN: Address family not supported") == 0);
     const auto available = fastnav::posix::socketcan_available();
     REQUIRE_FALSE(available);
-    CHECK(available.error().find("SocketCAN is not available on this kernel (AF_CAN: ") == 0);
+    CHECK(available.error.find("SocketCAN is not available on this kernel (AF_CAN: ") == 0);
   } else {
     // This kernel has SocketCAN: the same call must then get past the socket.
     REQUIRE(answer == 0);
     CHECK(fastnav::posix::socketcan_available());
     const auto bus = fastnav::posix::SocketCanBus::open("fastnavnone0");
     REQUIRE_FALSE(bus);
-    CHECK(bus.error().find("can fastnavnone0: no such network interface") == 0);
+    CHECK(bus.error.find("can fastnavnone0: no such network interface") == 0);
     const auto lo = fastnav::posix::SocketCanBus::open("lo");
     REQUIRE_FALSE(lo);
-    CHECK(lo.error() == "can lo: not a CAN interface");
+    CHECK(lo.error == "can lo: not a CAN interface");
   }
 }
 
 TEST_CASE("socketcan: names the kernel cannot hold are refused before the kernel is asked") {
   const auto bus = fastnav::posix::SocketCanBus::open("averyveryverylongname0");
   REQUIRE_FALSE(bus);
-  CHECK(bus.error() == "can averyveryverylongname0: interface name longer than 15 characters");
+  CHECK(bus.error == "can averyveryverylongname0: interface name longer than 15 characters");
   const auto none = fastnav::posix::SocketCanBus::open("");
   REQUIRE_FALSE(none);
-  CHECK(none.error() == "can: no interface name given");
+  CHECK(none.error == "can: no interface name given");
 }

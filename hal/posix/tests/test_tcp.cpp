@@ -21,9 +21,9 @@ namespace {
 
 std::unique_ptr<TcpListener> listen_loopback() {
   auto opened = TcpListener::open("127.0.0.1", 0);
-  INFO(opened.error());
+  INFO(opened.error);
   REQUIRE(opened.ok());
-  return std::move(opened).value();
+  return std::move(*opened.value);
 }
 
 struct Connection {
@@ -33,11 +33,11 @@ struct Connection {
 
 Connection connect_pair(TcpListener& listener) {
   auto client = connect_tcp("127.0.0.1", listener.port(), kGenerous);
-  INFO(client.error());
+  INFO(client.error);
   REQUIRE(client.ok());
   auto server = listener.accept(kGenerous);
   REQUIRE(server != nullptr);
-  return {std::move(client).value(), std::move(server)};
+  return {std::move(*client.value), std::move(server)};
 }
 
 bool no_delay(int fd) {
@@ -130,13 +130,13 @@ TEST_CASE("tcp: connecting where nobody listens is refused with a clear message"
   }
   const auto connected = connect_tcp("127.0.0.1", free_port, kGenerous);
   REQUIRE_FALSE(connected.ok());
-  CHECK(connected.error() == "tcp 127.0.0.1:" + std::to_string(free_port) + ": Connection refused");
+  CHECK(connected.error == "tcp 127.0.0.1:" + std::to_string(free_port) + ": Connection refused");
 }
 
 TEST_CASE("tcp: an empty host is refused", "[posix][tcp]") {
   const auto connected = connect_tcp("", kSimulatorPort, kGenerous);
   REQUIRE_FALSE(connected.ok());
-  CHECK(connected.error() == "tcp :8101: no host given");
+  CHECK(connected.error == "tcp :8101: no host given");
 }
 
 TEST_CASE("tcp: accept with nobody connecting times out", "[posix][tcp]") {
@@ -152,7 +152,7 @@ TEST_CASE("tcp: a port in use cannot be listened on twice", "[posix][tcp]") {
   auto first = listen_loopback();
   const auto second = TcpListener::open("127.0.0.1", first->port());
   REQUIRE_FALSE(second.ok());
-  CHECK(second.error() ==
+  CHECK(second.error ==
         "tcp listen 127.0.0.1:" + std::to_string(first->port()) + ": Address already in use");
 }
 

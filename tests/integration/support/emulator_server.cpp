@@ -14,8 +14,8 @@ EmulatorServer::EmulatorServer()
 std::unique_ptr<EmulatorServer> EmulatorServer::tcp() {
   std::unique_ptr<EmulatorServer> s(new EmulatorServer());
   auto l = posix::TcpListener::open("127.0.0.1", 0);
-  if (!l) throw std::runtime_error(l.error());
-  s->listener_ = std::move(l).value();
+  if (!l) throw std::runtime_error(l.error);
+  s->listener_ = std::move(*l.value);
   s->thread_ = std::thread([p = s.get()] { p->run(); });
   return s;
 }
@@ -23,8 +23,8 @@ std::unique_ptr<EmulatorServer> EmulatorServer::tcp() {
 std::unique_ptr<EmulatorServer> EmulatorServer::pty(const std::string& link) {
   std::unique_ptr<EmulatorServer> s(new EmulatorServer());
   auto p = posix::PtyEndpoint::open(link);
-  if (!p) throw std::runtime_error(p.error());
-  s->pty_ = std::move(p).value();
+  if (!p) throw std::runtime_error(p.error);
+  s->pty_ = std::move(*p.value);
   s->thread_ = std::thread([ptr = s.get()] { ptr->run(); });
   return s;
 }

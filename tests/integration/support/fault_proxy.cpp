@@ -10,8 +10,8 @@ namespace fastnav::test {
 
 FaultProxy::FaultProxy(std::uint16_t upstream_port, std::uint64_t seed) : upstream_port_(upstream_port) {
   auto l = posix::TcpListener::open("127.0.0.1", 0);
-  if (!l) throw std::runtime_error(l.error());
-  listener_ = std::move(l).value();
+  if (!l) throw std::runtime_error(l.error);
+  listener_ = std::move(*l.value);
   thread_ = std::thread([this, seed] { run(seed); });
 }
 
@@ -81,7 +81,7 @@ void FaultProxy::run(std::uint64_t seed) {
     if (!robot) {
       auto upstream = posix::connect_tcp("127.0.0.1", upstream_port_, hal::kMicrosPerSecond);
       if (!upstream) continue;  // the client sees its connection close
-      robot = std::move(upstream).value();
+      robot = std::move(*upstream.value);
     }
     ++sessions_;
     while (!stop_ && pump(*client, *robot) && pump(*robot, *client)) {

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "fastnav/posix/fd_stream.hpp"
-#include "fastnav/posix/result.hpp"
+#include "fastnav/hal/result.hpp"
 
 namespace fastnav::posix {
 
@@ -14,7 +14,7 @@ class PtyEndpoint final : public FdStream {
   /// Creates a pty pair, puts the slave in raw 8N1 mode and, unless `link` is empty, makes
   /// `link` a symlink to the slave (an existing symlink is replaced; any other file is left
   /// alone and refused). Never blocks. Errors: "pty LINK: REASON".
-  static Result<std::unique_ptr<PtyEndpoint>> open(const std::string& link) noexcept;
+  static hal::Result<std::unique_ptr<PtyEndpoint>> open(const std::string& link) noexcept;
 
   /// Takes ownership of a non-blocking master and an open slave descriptor (use open). Never
   /// blocks.

@@ -8,7 +8,7 @@
 
 #include "fastnav/hal/byte_stream.hpp"
 #include "fastnav/hal/time.hpp"
-#include "fastnav/posix/result.hpp"
+#include "fastnav/hal/result.hpp"
 
 namespace fastnav::posix {
 
@@ -30,7 +30,7 @@ using RobotAddress = std::variant<TcpAddress, SerialAddress>;
 /// Parses `tcp:HOST:PORT` (an IPv6 HOST in brackets: `tcp:[::1]:8101`) or
 /// `serial:DEVICE[@BAUD]` (BAUD defaults to 9600 and must be a supported baud). O(length),
 /// never blocks. Errors: "robot address 'TEXT': REASON (tcp:HOST:PORT or serial:DEVICE[@BAUD])".
-Result<RobotAddress> parse_robot_address(std::string_view text) noexcept;
+hal::Result<RobotAddress> parse_robot_address(std::string_view text) noexcept;
 
 /// The address in the form parse_robot_address reads (the baud always spelled out), for
 /// logs. O(length); empty only if memory ran out.
@@ -38,7 +38,7 @@ std::string to_string(const RobotAddress& address) noexcept;
 
 /// Opens the link: connect_tcp or open_serial. Blocks at most `timeout_us` connecting over
 /// TCP (plus name resolution); a serial port opens at once. Errors as those two functions.
-Result<std::unique_ptr<hal::ByteStream>> open_robot_link(const RobotAddress& address,
+hal::Result<std::unique_ptr<hal::ByteStream>> open_robot_link(const RobotAddress& address,
                                                          hal::Micros timeout_us) noexcept;
 
 }  // namespace fastnav::posix

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "fastnav/posix/fd_stream.hpp"
-#include "fastnav/posix/result.hpp"
+#include "fastnav/hal/result.hpp"
 
 namespace fastnav::posix {
 
@@ -37,6 +37,6 @@ class SerialPort final : public FdStream {
 /// Opens `path` as a raw 8N1 port at `baud`, without flow control, and drops stale input.
 /// Blocks only on open() and tcsetattr() (a tty driver, not the peer). Errors: an
 /// unsupported baud, or the OS reason, as "serial PATH: REASON".
-Result<std::unique_ptr<SerialPort>> open_serial(const std::string& path, int baud) noexcept;
+hal::Result<std::unique_ptr<SerialPort>> open_serial(const std::string& path, int baud) noexcept;
 
 }  // namespace fastnav::posix

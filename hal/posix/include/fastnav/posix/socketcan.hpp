@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "fastnav/hal/can_bus.hpp"
-#include "fastnav/posix/result.hpp"
+#include "fastnav/hal/result.hpp"
 
 namespace fastnav::posix {
 
@@ -33,7 +33,7 @@ class SocketCanBus final : public hal::CanBus {
   /// "SocketCAN is not available on this kernel (AF_CAN: Address family not supported by
   /// protocol)", "no such network interface", "not a CAN interface", "interface is down",
   /// and the OS reason for anything else.
-  static Result<std::unique_ptr<SocketCanBus>> open(const std::string& interface, const SocketCanOptions& options = {}) noexcept;
+  static hal::Result<std::unique_ptr<SocketCanBus>> open(const std::string& interface, const SocketCanOptions& options = {}) noexcept;
 
   /// Takes ownership of a bound, non-blocking raw CAN socket (use open). Never blocks.
   SocketCanBus(int fd, std::string interface) noexcept;
@@ -60,6 +60,6 @@ class SocketCanBus final : public hal::CanBus {
 
 /// Whether this kernel has SocketCAN raw sockets (socket(PF_CAN, SOCK_RAW, CAN_RAW) works),
 /// and if not, why, in the words open() would use. Never blocks.
-Result<bool> socketcan_available() noexcept;
+hal::Result<bool> socketcan_available() noexcept;
 
 }  // namespace fastnav::posix

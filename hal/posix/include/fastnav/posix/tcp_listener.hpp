@@ -5,7 +5,7 @@
 #include <string>
 
 #include "fastnav/hal/time.hpp"
-#include "fastnav/posix/result.hpp"
+#include "fastnav/hal/result.hpp"
 #include "fastnav/posix/tcp_stream.hpp"
 
 namespace fastnav::posix {
@@ -15,7 +15,7 @@ class TcpListener {
   /// Binds `bind_host` (empty: every interface) at `port` (0: a free port the OS picks) with
   /// SO_REUSEADDR and listens. Blocks only on name resolution. Errors: "tcp listen HOST:PORT:
   /// REASON" (Address already in use, ...).
-  static Result<std::unique_ptr<TcpListener>> open(const std::string& bind_host,
+  static hal::Result<std::unique_ptr<TcpListener>> open(const std::string& bind_host,
                                                    std::uint16_t port) noexcept;
 
   /// Takes ownership of a bound, listening, non-blocking socket (use open). Never blocks.

@@ -7,7 +7,7 @@
 
 #include "fastnav/hal/time.hpp"
 #include "fastnav/posix/fd_stream.hpp"
-#include "fastnav/posix/result.hpp"
+#include "fastnav/hal/result.hpp"
 
 namespace fastnav::posix {
 
@@ -30,7 +30,7 @@ class TcpStream final : public FdStream {
 /// address in turn, with TCP_NODELAY set. Blocks at most `timeout_us` for the connection,
 /// plus however long name resolution takes (getaddrinfo has no time-out; numeric addresses
 /// resolve at once). Errors: "tcp HOST:PORT: REASON" (Connection refused, timed out, ...).
-Result<std::unique_ptr<TcpStream>> connect_tcp(const std::string& host, std::uint16_t port,
+hal::Result<std::unique_ptr<TcpStream>> connect_tcp(const std::string& host, std::uint16_t port,
                                                hal::Micros timeout_us) noexcept;
 
 }  // namespace fastnav::posix

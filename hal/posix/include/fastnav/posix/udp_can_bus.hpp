@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "fastnav/hal/can_bus.hpp"
-#include "fastnav/posix/result.hpp"
+#include "fastnav/hal/result.hpp"
 
 namespace fastnav::posix {
 
@@ -21,7 +21,7 @@ class UdpCanBus final : public hal::CanBus {
  public:
   /// Binds 127.0.0.1:`local_port` (0: a free port, see local_port()) and sends to
   /// 127.0.0.1:`peer_port`. Never blocks. Errors: "udpcan LOCAL:PEER: REASON".
-  static Result<std::unique_ptr<UdpCanBus>> open(std::uint16_t local_port, std::uint16_t peer_port,
+  static hal::Result<std::unique_ptr<UdpCanBus>> open(std::uint16_t local_port, std::uint16_t peer_port,
                                                  std::optional<std::vector<hal::CanFilter>> filters = std::nullopt) noexcept;
 
   UdpCanBus(int fd, std::uint16_t local_port, std::uint16_t peer_port,
