@@ -40,7 +40,7 @@ add_library(fastnav_maps STATIC
   src/write_movingai.cpp)
 add_library(fastnav::maps ALIAS fastnav_maps)
 target_include_directories(fastnav_maps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(fastnav_maps PUBLIC fastnav::core fastnav::maps_text
+target_link_libraries(fastnav_maps PUBLIC fastnav::core fastnav::hal fastnav::maps_text
   PRIVATE fastnav::png yaml-cpp PNG::PNG fastnav_netpbm fastnav_warnings)
 
 if(FASTNAV_BUILD_TESTS)

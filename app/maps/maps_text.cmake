@@ -13,4 +13,4 @@ add_library(fastnav_maps_text STATIC
   ${_maps_dir}/src/file_bytes.cpp)
 add_library(fastnav::maps_text ALIAS fastnav_maps_text)
 target_include_directories(fastnav_maps_text PUBLIC ${_maps_dir}/include PRIVATE ${_maps_dir}/src)
-target_link_libraries(fastnav_maps_text PUBLIC fastnav::core PRIVATE fastnav_warnings)
+target_link_libraries(fastnav_maps_text PUBLIC fastnav::core fastnav::hal PRIVATE fastnav_warnings)

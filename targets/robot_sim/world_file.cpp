@@ -15,7 +15,7 @@ WorldLoad load_world_file(const std::string& path, float resolution_m) {
   }
   maps::LoadOptions options;
   options.resolution_m = static_cast<double>(resolution_m);
-  maps::Loaded<maps::LoadedMap> loaded = maps::load_map(path, options);
+  hal::Result<maps::LoadedMap> loaded = maps::load_map(path, options);
   if (!loaded) {
     out.error = loaded.error;
     return out;

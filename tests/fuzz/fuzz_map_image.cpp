@@ -19,7 +19,7 @@ void check(bool ok) {
   if (!ok) std::abort();
 }
 
-void check_image(const fastnav::maps::Loaded<maps::PixelImage>& r, const maps::DecodeLimits& limits) {
+void check_image(const fastnav::hal::Result<maps::PixelImage>& r, const maps::DecodeLimits& limits) {
   check(r.value.has_value() == r.error.empty());
   if (!r) return;
   const maps::PixelImage& im = *r.value;

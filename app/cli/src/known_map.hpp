@@ -9,7 +9,7 @@
 namespace fastnav::cli {
 
 /// Reads `path` as the known map. Never throws; errors name the file.
-maps::Loaded<maps::LoadedMap> load_known_map(const std::string& path, const maps::LoadOptions& options);
+hal::Result<maps::LoadedMap> load_known_map(const std::string& path, const maps::LoadOptions& options);
 /// `run --map`'s help: the formats load_known_map reads.
 const char* known_map_help();
 

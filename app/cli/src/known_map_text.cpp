@@ -2,7 +2,7 @@
 
 namespace fastnav::cli {
 
-maps::Loaded<maps::LoadedMap> load_known_map(const std::string& path, const maps::LoadOptions& options) {
+hal::Result<maps::LoadedMap> load_known_map(const std::string& path, const maps::LoadOptions& options) {
   return maps::load_text_map(path, options);
 }
 

@@ -2,7 +2,8 @@
 # The ROS YAML, image and ARIA readers are fuzzed over the readers' sources (without the
 # writers); fuzz_movingai keeps its smoke run (corpus + 20,000 inputs).
 include(FastnavFuzz)
-set(_maps_fuzz_includes ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/core/include)
+set(_maps_fuzz_includes ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/core/include
+  ${PROJECT_SOURCE_DIR}/hal/include)
 fastnav_add_fuzzer(fuzz_movingai SMOKE
   HARNESS ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_movingai.cpp
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/movingai.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/file_bytes.cpp

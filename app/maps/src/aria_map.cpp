@@ -312,7 +312,7 @@ Bounds extent(const Parsed& p) {
   return d;
 }
 
-Loaded<LoadedMap> build(std::string_view text, const LoadOptions& options) {
+hal::Result<LoadedMap> build(std::string_view text, const LoadOptions& options) {
   const double resolution_m = options.resolution_m == 0.0 ? default_resolution_m : options.resolution_m;
   if (!std::isfinite(resolution_m) || resolution_m <= 0.0) {
     return detail::fail<LoadedMap>("resolution must be finite and > 0, got " + std::to_string(resolution_m));
@@ -357,7 +357,7 @@ Loaded<LoadedMap> build(std::string_view text, const LoadOptions& options) {
   return detail::success(std::move(m));
 }
 
-Loaded<LoadedMap> parse(std::string_view text, const LoadOptions& options) {
+hal::Result<LoadedMap> parse(std::string_view text, const LoadOptions& options) {
   try {
     return build(text, options);
   } catch (const Invalid& e) {
@@ -367,11 +367,11 @@ Loaded<LoadedMap> parse(std::string_view text, const LoadOptions& options) {
 
 }  // namespace
 
-Loaded<LoadedMap> parse_aria_map(std::string_view text, const LoadOptions& options) noexcept {
+hal::Result<LoadedMap> parse_aria_map(std::string_view text, const LoadOptions& options) noexcept {
   return detail::guard<LoadedMap>([&] { return parse(text, options); });
 }
 
-Loaded<LoadedMap> load_aria_map(const std::string& path, const LoadOptions& options) noexcept {
+hal::Result<LoadedMap> load_aria_map(const std::string& path, const LoadOptions& options) noexcept {
   return detail::guard_path<LoadedMap>(path, [&] {
     std::string text;
     std::string error;

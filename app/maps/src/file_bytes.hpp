@@ -20,15 +20,15 @@ inline constexpr std::size_t max_file_bytes = std::size_t{1} << 28;
 bool read_file_bytes(const std::string& path, std::string& out, std::string& error, std::size_t limit = max_file_bytes);
 
 template <class T>
-Loaded<T> fail(std::string message) {
-  Loaded<T> r;
+hal::Result<T> fail(std::string message) {
+  hal::Result<T> r;
   r.error = std::move(message);
   return r;
 }
 
 template <class T>
-Loaded<T> success(T value) {
-  Loaded<T> r;
+hal::Result<T> success(T value) {
+  hal::Result<T> r;
   r.value = std::move(value);
   return r;
 }
@@ -47,33 +47,33 @@ std::string at_line(std::size_t line, const std::string& message);
 
 /// Prefixes a failed result's error with "path: "; a success passes through.
 template <class T>
-Loaded<T> with_path(const std::string& path, Loaded<T> r) {
+hal::Result<T> with_path(const std::string& path, hal::Result<T> r) {
   if (!r) r.error = path + ": " + r.error;
   return r;
 }
 
-/// Runs `body` (which returns Loaded<T>) and turns any exception into an error value:
+/// Runs `body` (which returns hal::Result<T>) and turns any exception into an error value:
 /// "out of memory" for std::bad_alloc, else the exception's text. Never throws.
 template <class T, class Body>
-Loaded<T> guard(Body&& body) noexcept {
+hal::Result<T> guard(Body&& body) noexcept {
   try {
     return body();
   } catch (const std::bad_alloc&) {
-    Loaded<T> r;
+    hal::Result<T> r;
     try {
       r.error = "out of memory";
     } catch (...) {
     }
     return r;
   } catch (const std::exception& e) {
-    Loaded<T> r;
+    hal::Result<T> r;
     try {
       r.error = e.what();
     } catch (...) {
     }
     return r;
   } catch (...) {
-    Loaded<T> r;
+    hal::Result<T> r;
     try {
       r.error = "unexpected failure";
     } catch (...) {
@@ -84,8 +84,8 @@ Loaded<T> guard(Body&& body) noexcept {
 
 /// guard(), with "path: " before an error that does not already start with it.
 template <class T, class Body>
-Loaded<T> guard_path(const std::string& path, Body&& body) noexcept {
-  Loaded<T> r = guard<T>(std::forward<Body>(body));
+hal::Result<T> guard_path(const std::string& path, Body&& body) noexcept {
+  hal::Result<T> r = guard<T>(std::forward<Body>(body));
   if (!r && r.error.compare(0, path.size(), path) != 0) {
     try {
       r.error = path + ": " + r.error;

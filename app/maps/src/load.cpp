@@ -45,7 +45,7 @@ std::optional<MapFormat> detect(const std::string& path, std::string_view head) 
 
 bool resolution_ok(double r) { return std::isfinite(r) && r >= 0.0; }
 
-Loaded<LoadedMap> load_image_as_map(const std::string& path, const LoadOptions& options) {
+hal::Result<LoadedMap> load_image_as_map(const std::string& path, const LoadOptions& options) {
   auto image = load_image(path, DecodeLimits{options.max_cells});
   if (!image) return detail::fail<LoadedMap>(image.error);
   auto grid = occupancy_from_image(*image.value, OccupancyRule{});
@@ -57,7 +57,7 @@ Loaded<LoadedMap> load_image_as_map(const std::string& path, const LoadOptions& 
   return detail::success(std::move(m));
 }
 
-Loaded<LoadedMap> load(const std::string& path, const LoadOptions& options) {
+hal::Result<LoadedMap> load(const std::string& path, const LoadOptions& options) {
   if (!resolution_ok(options.resolution_m)) {
     return detail::fail<LoadedMap>(path + ": resolution must be finite and >= 0 (0: the format's default), got " +
                                    std::to_string(options.resolution_m));
@@ -91,11 +91,11 @@ Loaded<LoadedMap> load(const std::string& path, const LoadOptions& options) {
 
 }  // namespace
 
-Loaded<LoadedMap> load_map(const std::string& path, const LoadOptions& options) noexcept {
+hal::Result<LoadedMap> load_map(const std::string& path, const LoadOptions& options) noexcept {
   return detail::guard_path<LoadedMap>(path, [&] { return load(path, options); });
 }
 
-Loaded<LoadedMap> load_image_map(const std::string& path, const LoadOptions& options) noexcept {
+hal::Result<LoadedMap> load_image_map(const std::string& path, const LoadOptions& options) noexcept {
   return detail::guard_path<LoadedMap>(path, [&] {
     if (!resolution_ok(options.resolution_m)) {
       return detail::fail<LoadedMap>(path + ": resolution must be finite and >= 0, got " + std::to_string(options.resolution_m));

@@ -11,7 +11,7 @@
 namespace fastnav::maps {
 namespace {
 
-Loaded<LoadedMap> load_movingai(const std::string& path, const LoadOptions& options) {
+hal::Result<LoadedMap> load_movingai(const std::string& path, const LoadOptions& options) {
   auto grid = load_movingai_map(path);
   if (!grid) return detail::fail<LoadedMap>(grid.error);
   if (static_cast<std::int64_t>(grid.value->cells.size()) > options.max_cells) {
@@ -25,7 +25,7 @@ Loaded<LoadedMap> load_movingai(const std::string& path, const LoadOptions& opti
   return detail::success(std::move(m));
 }
 
-Loaded<LoadedMap> load_text(const std::string& path, const LoadOptions& options) {
+hal::Result<LoadedMap> load_text(const std::string& path, const LoadOptions& options) {
   if (!std::isfinite(options.resolution_m) || options.resolution_m < 0.0) {
     return detail::fail<LoadedMap>(path + ": resolution must be finite and >= 0 (0: the format's default), got " +
                                    std::to_string(options.resolution_m));
@@ -50,7 +50,7 @@ Loaded<LoadedMap> load_text(const std::string& path, const LoadOptions& options)
 
 }  // namespace
 
-Loaded<LoadedMap> load_text_map(const std::string& path, const LoadOptions& options) noexcept {
+hal::Result<LoadedMap> load_text_map(const std::string& path, const LoadOptions& options) noexcept {
   return detail::guard_path<LoadedMap>(path, [&] { return load_text(path, options); });
 }
 

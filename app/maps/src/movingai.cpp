@@ -44,8 +44,8 @@ std::string at_line(std::size_t line, const std::string& message) {
 }
 
 template <class T>
-Loaded<T> fail(std::string message) {
-  Loaded<T> r;
+hal::Result<T> fail(std::string message) {
+  hal::Result<T> r;
   r.error = std::move(message);
   return r;
 }
@@ -80,7 +80,7 @@ bool terrain(char c, core::Cost& out) noexcept {
   }
 }
 
-Loaded<GridMap> parse_map(std::string_view text) {
+hal::Result<GridMap> parse_map(std::string_view text) {
   Lines lines(text);
   std::string_view line;
 
@@ -143,7 +143,7 @@ Loaded<GridMap> parse_map(std::string_view text) {
       return fail<GridMap>(at_line(lines.number(), "unexpected text after the last of " + std::to_string(height) + " rows"));
     }
   }
-  Loaded<GridMap> r;
+  hal::Result<GridMap> r;
   r.value = std::move(m);
   return r;
 }
@@ -213,7 +213,7 @@ bool parse_query(std::string_view line, ScenarioQuery& q, std::string& error) {
   return true;
 }
 
-Loaded<Scenario> parse_scen(std::string_view text) {
+hal::Result<Scenario> parse_scen(std::string_view text) {
   Lines lines(text);
   std::string_view line;
   bool found = false;
@@ -236,7 +236,7 @@ Loaded<Scenario> parse_scen(std::string_view text) {
     if (!parse_query(line, q, error)) return fail<Scenario>(at_line(lines.number(), error));
     s.queries.push_back(std::move(q));
   }
-  Loaded<Scenario> r;
+  hal::Result<Scenario> r;
   r.value = std::move(s);
   return r;
 }
@@ -244,16 +244,16 @@ Loaded<Scenario> parse_scen(std::string_view text) {
 std::string with_path(const std::string& path, const std::string& error) { return path + ": " + error; }
 
 template <class T, class Parse>
-Loaded<T> load(const std::string& path, Parse parse) noexcept {
+hal::Result<T> load(const std::string& path, Parse parse) noexcept {
   try {
     std::string text;
     std::string error;
     if (!detail::read_file_bytes(path, text, error)) return fail<T>(with_path(path, error));
-    Loaded<T> r = parse(text);
+    hal::Result<T> r = parse(text);
     if (!r) r.error = with_path(path, r.error);
     return r;
   } catch (...) {  // only an allocation failure can get here
-    Loaded<T> r;
+    hal::Result<T> r;
     try {
       r.error = path + ": out of memory";
     } catch (...) {
@@ -263,11 +263,11 @@ Loaded<T> load(const std::string& path, Parse parse) noexcept {
 }
 
 template <class T, class Parse>
-Loaded<T> guarded(std::string_view text, Parse parse) noexcept {
+hal::Result<T> guarded(std::string_view text, Parse parse) noexcept {
   try {
     return parse(text);
   } catch (...) {  // only an allocation failure can get here
-    Loaded<T> r;
+    hal::Result<T> r;
     try {
       r.error = "out of memory";
     } catch (...) {
@@ -284,10 +284,10 @@ core::Cost GridMap::at(std::int32_t x, std::int32_t y) const noexcept {
   return i < cells.size() ? cells[i] : core::cost::lethal;
 }
 
-Loaded<GridMap> parse_movingai_map(std::string_view text) noexcept { return guarded<GridMap>(text, parse_map); }
-Loaded<Scenario> parse_movingai_scen(std::string_view text) noexcept { return guarded<Scenario>(text, parse_scen); }
-Loaded<GridMap> load_movingai_map(const std::string& path) noexcept { return load<GridMap>(path, parse_map); }
-Loaded<Scenario> load_movingai_scen(const std::string& path) noexcept { return load<Scenario>(path, parse_scen); }
+hal::Result<GridMap> parse_movingai_map(std::string_view text) noexcept { return guarded<GridMap>(text, parse_map); }
+hal::Result<Scenario> parse_movingai_scen(std::string_view text) noexcept { return guarded<Scenario>(text, parse_scen); }
+hal::Result<GridMap> load_movingai_map(const std::string& path) noexcept { return load<GridMap>(path, parse_map); }
+hal::Result<Scenario> load_movingai_scen(const std::string& path) noexcept { return load<Scenario>(path, parse_scen); }
 
 double scen_tolerance(const ScenarioQuery& q) noexcept {
   const double relative = std::isfinite(q.optimal) ? 1e-5 * std::fabs(q.optimal) : 0.0;

@@ -80,8 +80,8 @@ bool cost_of_ros_value(int value, core::Cost& out) noexcept {
   return true;
 }
 
-Loaded<GridMap> occupancy_from_image(const PixelImage& image, const OccupancyRule& rule) noexcept {
-  return detail::guard<GridMap>([&]() -> Loaded<GridMap> {
+hal::Result<GridMap> occupancy_from_image(const PixelImage& image, const OccupancyRule& rule) noexcept {
+  return detail::guard<GridMap>([&]() -> hal::Result<GridMap> {
     const auto channels = static_cast<std::size_t>(image.channels);
     const std::size_t pixels = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
     if (image.width <= 0 || image.height <= 0 || image.channels < 1 || image.channels > 4 ||

@@ -19,7 +19,7 @@ std::span<const std::uint8_t> as_bytes(const std::string& s) {
 
 }  // namespace
 
-Loaded<PixelImage> decode_image(std::span<const std::uint8_t> bytes, const DecodeLimits& limits) noexcept {
+hal::Result<PixelImage> decode_image(std::span<const std::uint8_t> bytes, const DecodeLimits& limits) noexcept {
   if (looks_like_png(bytes)) return decode_png(bytes, limits);
   if (looks_like_pnm(bytes)) return decode_pnm(bytes, limits);
   return detail::guard<PixelImage>([&] {
@@ -30,7 +30,7 @@ Loaded<PixelImage> decode_image(std::span<const std::uint8_t> bytes, const Decod
   });
 }
 
-Loaded<PixelImage> load_image(const std::string& path, const DecodeLimits& limits) noexcept {
+hal::Result<PixelImage> load_image(const std::string& path, const DecodeLimits& limits) noexcept {
   return detail::guard_path<PixelImage>(path, [&] {
     std::string bytes;
     std::string error;

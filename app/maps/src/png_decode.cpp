@@ -93,7 +93,7 @@ std::string libpng_error(const PngInput& in) {
   return in.message[0] != '\0' ? std::string{"libpng: "} + in.message : std::string{"libpng failed"};
 }
 
-Loaded<PixelImage> decode(std::span<const std::uint8_t> bytes, const DecodeLimits& limits) {
+hal::Result<PixelImage> decode(std::span<const std::uint8_t> bytes, const DecodeLimits& limits) {
   constexpr std::size_t signature_bytes = 8;
   if (bytes.size() < signature_bytes || png_sig_cmp(bytes.data(), 0, signature_bytes) != 0) {
     return detail::fail<PixelImage>("not a PNG file (no PNG signature)");
@@ -139,7 +139,7 @@ Loaded<PixelImage> decode(std::span<const std::uint8_t> bytes, const DecodeLimit
 
 }  // namespace
 
-Loaded<PixelImage> decode_png(std::span<const std::uint8_t> bytes, const DecodeLimits& limits) noexcept {
+hal::Result<PixelImage> decode_png(std::span<const std::uint8_t> bytes, const DecodeLimits& limits) noexcept {
   return detail::guard<PixelImage>([&] { return decode(bytes, limits); });
 }
 

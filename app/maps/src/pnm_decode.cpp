@@ -76,7 +76,7 @@ std::uint8_t to_8bit(xelval v, xelval maxval) {
   return static_cast<std::uint8_t>((static_cast<std::uint64_t>(v) * 255U + maxval / 2U) / maxval);
 }
 
-Loaded<PixelImage> decode(std::span<const std::uint8_t> bytes, const DecodeLimits& limits) {
+hal::Result<PixelImage> decode(std::span<const std::uint8_t> bytes, const DecodeLimits& limits) {
   if (bytes.size() < 2 || bytes[0] != 'P' || bytes[1] < '1' || bytes[1] > '6') {
     return detail::fail<PixelImage>("not a PBM, PGM or PPM file (expected 'P1'..'P6')");
   }
@@ -136,7 +136,7 @@ Loaded<PixelImage> decode(std::span<const std::uint8_t> bytes, const DecodeLimit
 
 }  // namespace
 
-Loaded<PixelImage> decode_pnm(std::span<const std::uint8_t> bytes, const DecodeLimits& limits) noexcept {
+hal::Result<PixelImage> decode_pnm(std::span<const std::uint8_t> bytes, const DecodeLimits& limits) noexcept {
   return detail::guard<PixelImage>([&] { return decode(bytes, limits); });
 }
 

@@ -10,7 +10,7 @@ namespace {
 // A map_server YAML is a few lines; this only keeps a wrong path (an image, /dev/zero) cheap.
 constexpr std::size_t max_yaml_bytes = std::size_t{1} << 20;
 
-Loaded<LoadedMap> load(const std::string& yaml_path, const LoadOptions& options) {
+hal::Result<LoadedMap> load(const std::string& yaml_path, const LoadOptions& options) {
   std::string text;
   std::string error;
   if (!detail::read_file_bytes(yaml_path, text, error, max_yaml_bytes)) return detail::fail<LoadedMap>(yaml_path + ": " + error);
@@ -33,7 +33,7 @@ Loaded<LoadedMap> load(const std::string& yaml_path, const LoadOptions& options)
 
 }  // namespace
 
-Loaded<LoadedMap> load_ros_map(const std::string& yaml_path, const LoadOptions& options) noexcept {
+hal::Result<LoadedMap> load_ros_map(const std::string& yaml_path, const LoadOptions& options) noexcept {
   return detail::guard_path<LoadedMap>(yaml_path, [&] { return load(yaml_path, options); });
 }
 

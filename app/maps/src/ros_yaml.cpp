@@ -113,7 +113,7 @@ RosMapInfo parse_document(const YAML::Node& doc, const std::string& yaml_path) {
   return info;
 }
 
-Loaded<RosMapInfo> parse(std::string_view text, const std::string& yaml_path) {
+hal::Result<RosMapInfo> parse(std::string_view text, const std::string& yaml_path) {
   try {
     const YAML::Node doc = YAML::Load(std::string{text});
     return detail::success(parse_document(doc, yaml_path));
@@ -129,7 +129,7 @@ Loaded<RosMapInfo> parse(std::string_view text, const std::string& yaml_path) {
 
 }  // namespace
 
-Loaded<RosMapInfo> parse_ros_map_yaml(std::string_view text, const std::string& yaml_path) noexcept {
+hal::Result<RosMapInfo> parse_ros_map_yaml(std::string_view text, const std::string& yaml_path) noexcept {
   return detail::guard<RosMapInfo>([&] { return parse(text, yaml_path); });
 }
 

@@ -12,7 +12,6 @@
 namespace fastnav::hal {
 
 enum class Failure : std::uint8_t {
-  none,       ///< a value
   failed,     ///< it did not work now (a device absent, a file unreadable): trying again may help
   bad_input,  ///< what was asked is malformed (an address, a file's text): a usage error
   permanent,  ///< it cannot work here (no AF_CAN, a baud rate the OS lacks): retrying cannot help
@@ -22,9 +21,9 @@ template <class T>
 struct [[nodiscard]] Result {
   std::optional<T> value;  ///< present on success
   std::string error;       ///< why not, one line; empty on success
-  Failure kind = Failure::none;
+  Failure kind = Failure::failed;  ///< what kind of failure (meaningful when not ok())
 
-  static Result success(T v) { return Result{std::move(v), {}, Failure::none}; }
+  static Result success(T v) { return Result{std::move(v), {}, Failure::failed}; }
   static Result failure(std::string message, Failure why = Failure::failed) {
     return Result{std::nullopt, std::move(message), why};
   }

@@ -34,9 +34,9 @@ namespace fastnav::maps {
 
 /// Parses ARIA map text. Errors read "line N: ..." (no file name).
 /// Time O(text size + cells + the cells the segments cross); memory O(text size + cells).
-Loaded<LoadedMap> parse_aria_map(std::string_view text, const LoadOptions& options = {}) noexcept;
+hal::Result<LoadedMap> parse_aria_map(std::string_view text, const LoadOptions& options = {}) noexcept;
 
 /// Reads and parses an ARIA .map file; errors read "path: line N: ...".
-Loaded<LoadedMap> load_aria_map(const std::string& path, const LoadOptions& options = {}) noexcept;
+hal::Result<LoadedMap> load_aria_map(const std::string& path, const LoadOptions& options = {}) noexcept;
 
 }  // namespace fastnav::maps

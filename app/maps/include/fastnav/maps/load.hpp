@@ -86,18 +86,18 @@ struct LoadOptions {
 /// Loads any supported map. Time and memory O(cells + file size); ARIA maps add the cells
 /// their lines cross. Never throws; an unknown format or an unreadable file is an error
 /// naming the file.
-Loaded<LoadedMap> load_map(const std::string& path, const LoadOptions& options = {}) noexcept;
+hal::Result<LoadedMap> load_map(const std::string& path, const LoadOptions& options = {}) noexcept;
 
 /// A Moving AI or an ARIA map only, chosen by the first bytes ("type", "2D-Map") unless
 /// options.format names one of them: the formats that need no library, for builds without the
 /// image and YAML readers (fastnav-arm). Anything else is an error naming the file. As load_map
 /// otherwise. Time and memory O(cells + file size).
-Loaded<LoadedMap> load_text_map(const std::string& path, const LoadOptions& options = {}) noexcept;
+hal::Result<LoadedMap> load_text_map(const std::string& path, const LoadOptions& options = {}) noexcept;
 
 /// A plain image (PNG, PBM/PGM/PPM) as a map: ROS's default rule (trinary, 0.65 / 0.196, dark
 /// = occupied), resolution options.resolution_m (default 0.1), origin 0.
 /// Time and memory O(file size + pixels).
-Loaded<LoadedMap> load_image_map(const std::string& path, const LoadOptions& options = {}) noexcept;
+hal::Result<LoadedMap> load_image_map(const std::string& path, const LoadOptions& options = {}) noexcept;
 
 /// Cell <-> map-frame metres with `frame`: the cell's centre, and the cell holding a point.
 /// (Cells here are the file's: row 0 at the top. core_grid.hpp gives the navigator's.)

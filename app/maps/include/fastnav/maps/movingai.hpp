@@ -11,6 +11,7 @@
 
 #include "fastnav/core/cost.hpp"
 #include "fastnav/core/grid.hpp"
+#include "fastnav/hal/result.hpp"  // the readers' results: the value, or "path: line N: message"
 
 namespace fastnav::maps {
 
@@ -41,21 +42,14 @@ struct Scenario {
   std::vector<ScenarioQuery> queries;
 };
 
-/// A value, or an error message ("path: line N: message", empty when ok).
-template <class T>
-struct Loaded {
-  std::optional<T> value;
-  std::string error;
-  explicit operator bool() const { return value.has_value(); }
-};
 
 /// Parses .map text. Errors read "line N: ..." (no file name).
-Loaded<GridMap> parse_movingai_map(std::string_view text) noexcept;
+hal::Result<GridMap> parse_movingai_map(std::string_view text) noexcept;
 /// Reads and parses a .map file. Errors read "path: line N: ..." or "path: ...".
-Loaded<GridMap> load_movingai_map(const std::string& path) noexcept;
+hal::Result<GridMap> load_movingai_map(const std::string& path) noexcept;
 /// Parses .scen text ("version 1" tab-separated or "version 1.0" space-separated).
-Loaded<Scenario> parse_movingai_scen(std::string_view text) noexcept;
-Loaded<Scenario> load_movingai_scen(const std::string& path) noexcept;
+hal::Result<Scenario> parse_movingai_scen(std::string_view text) noexcept;
+hal::Result<Scenario> load_movingai_scen(const std::string& path) noexcept;
 
 /// How far a computed length may be from q.optimal: max(1e-5 * optimal, half a unit of the
 /// last printed decimal when the value has decimals), plus 1e-9 for the comparison itself.

@@ -48,6 +48,6 @@ bool cost_of_ros_value(int value, core::Cost& out) noexcept;
 /// The cells of an image under `rule`: cell (x, y) is pixel (x, y), top row first. Errors for
 /// thresholds check_thresholds refuses, in raw mode ("pixel (x, y): raw value V is not ..."), or for an image whose sample count
 /// does not match its size. Time and memory O(pixels).
-Loaded<GridMap> occupancy_from_image(const PixelImage& image, const OccupancyRule& rule) noexcept;
+hal::Result<GridMap> occupancy_from_image(const PixelImage& image, const OccupancyRule& rule) noexcept;
 
 }  // namespace fastnav::maps

@@ -38,19 +38,19 @@ struct DecodeLimits {
 /// a tRNS colour key is ignored, no gamma correction. A palette image is expanded to RGB (RGBA
 /// if it has transparency). Errors ("not a PNG file", "truncated: ...", libpng's message)
 /// carry no file name. Time O(file size + pixels); memory O(pixels).
-Loaded<PixelImage> decode_png(std::span<const std::uint8_t> bytes, const DecodeLimits& limits = {}) noexcept;
+hal::Result<PixelImage> decode_png(std::span<const std::uint8_t> bytes, const DecodeLimits& limits = {}) noexcept;
 
 /// Decodes a Netpbm image: PBM (P1/P4: black 0, white 255), PGM (P2/P5) as grey, PPM (P3/P6)
 /// as RGB; a maxval other than 255 is rescaled to 0..255 (rounded). PAM (P7) is refused.
 /// Errors carry libnetpbm's message, no file name. Time O(file size + pixels); memory O(pixels).
 /// libnetpbm keeps its error handler in globals, so calls are serialised by a mutex.
-Loaded<PixelImage> decode_pnm(std::span<const std::uint8_t> bytes, const DecodeLimits& limits = {}) noexcept;
+hal::Result<PixelImage> decode_pnm(std::span<const std::uint8_t> bytes, const DecodeLimits& limits = {}) noexcept;
 
 /// PNG or Netpbm, chosen by the first bytes ("\x89PNG", "P1".."P6"); anything else is an error
 /// naming what the first bytes are not.
-Loaded<PixelImage> decode_image(std::span<const std::uint8_t> bytes, const DecodeLimits& limits = {}) noexcept;
+hal::Result<PixelImage> decode_image(std::span<const std::uint8_t> bytes, const DecodeLimits& limits = {}) noexcept;
 
 /// Reads and decodes an image file; errors read "path: ...". Time O(file size + pixels).
-Loaded<PixelImage> load_image(const std::string& path, const DecodeLimits& limits = {}) noexcept;
+hal::Result<PixelImage> load_image(const std::string& path, const DecodeLimits& limits = {}) noexcept;
 
 }  // namespace fastnav::maps

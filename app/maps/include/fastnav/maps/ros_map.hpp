@@ -29,11 +29,11 @@ struct RosMapInfo {
 /// the image). Errors read "line N: key 'resolution': must be > 0, got '-1'", "missing key
 /// 'origin'", or yaml-cpp's syntax error with its line and column. Looks at no file.
 /// Time O(text size).
-Loaded<RosMapInfo> parse_ros_map_yaml(std::string_view text, const std::string& yaml_path) noexcept;
+hal::Result<RosMapInfo> parse_ros_map_yaml(std::string_view text, const std::string& yaml_path) noexcept;
 
 /// Reads the YAML and its image; errors name the YAML file, and the image file when the image
 /// is at fault. options.format and options.resolution_m are not used (the YAML says them);
 /// options.max_cells bounds the image. Time and memory O(file sizes + cells).
-Loaded<LoadedMap> load_ros_map(const std::string& yaml_path, const LoadOptions& options = {}) noexcept;
+hal::Result<LoadedMap> load_ros_map(const std::string& yaml_path, const LoadOptions& options = {}) noexcept;
 
 }  // namespace fastnav::maps
