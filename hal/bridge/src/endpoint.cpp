@@ -38,8 +38,8 @@ class Parser {
   Parser(std::string_view text, std::string_view forms) : text_(text), forms_(forms) {}
 
   template <typename T>
-  Parsed<T> fail(const std::string& why) const {
-    return Parsed<T>{std::nullopt, "endpoint '" + std::string(text_) + "': " + why + std::string(forms_)};
+  hal::Result<T> fail(const std::string& why) const {
+    return hal::Result<T>::failure("endpoint '" + std::string(text_) + "': " + why + std::string(forms_), hal::Failure::bad_input);
   }
 
   bool port(std::string_view t, std::uint16_t& out, bool zero_ok, std::string& why) const {
@@ -138,7 +138,7 @@ class Parser {
   }
 
   template <typename T>
-  Parsed<T> can(std::string_view rest, std::size_t id_count) const {
+  hal::Result<T> can(std::string_view rest, std::size_t id_count) const {
     const auto parts = split(rest, ':');
     std::string why;
     CanEndpoint e;
@@ -147,11 +147,11 @@ class Parser {
     if (e.interface.size() > 15) return fail<T>("interface name longer than 15 characters");
     if (id_count == 1) e.tx_id = e.rx_id = 0x6F0;
     if (!ids(parts, 1, id_count, e, why)) return fail<T>(why);
-    return Parsed<T>{T{e}, {}};
+    return hal::Result<T>{T{e}, {}};
   }
 
   template <typename T>
-  Parsed<T> udpcan(std::string_view rest, std::size_t id_count) const {
+  hal::Result<T> udpcan(std::string_view rest, std::size_t id_count) const {
     const auto parts = split(rest, ':');
     std::string why;
     UdpCanEndpoint e;
@@ -159,11 +159,11 @@ class Parser {
     if (!port(parts[0], e.local_port, true, why) || !port(parts[1], e.peer_port, false, why)) return fail<T>(why);
     if (id_count == 1) e.tx_id = e.rx_id = 0x6F0;
     if (!ids(parts, 2, id_count, e, why)) return fail<T>(why);
-    return Parsed<T>{T{e}, {}};
+    return hal::Result<T>{T{e}, {}};
   }
 
-  Parsed<LinkEndpoint> link() const {
-    using P = Parsed<LinkEndpoint>;
+  hal::Result<LinkEndpoint> link() const {
+    using P = hal::Result<LinkEndpoint>;
     const std::size_t colon = text_.find(':');
     if (text_.empty()) return fail<LinkEndpoint>("empty");
     if (colon == std::string_view::npos) return fail<LinkEndpoint>("missing scheme");
@@ -200,8 +200,8 @@ class Parser {
     return fail<LinkEndpoint>("unknown scheme '" + std::string(scheme) + "'");
   }
 
-  Parsed<TelemetryEndpoint> telemetry(bool for_reader) const {
-    using P = Parsed<TelemetryEndpoint>;
+  hal::Result<TelemetryEndpoint> telemetry(bool for_reader) const {
+    using P = hal::Result<TelemetryEndpoint>;
     const std::size_t colon = text_.find(':');
     if (text_.empty()) return fail<TelemetryEndpoint>("empty");
     if (colon == std::string_view::npos) return fail<TelemetryEndpoint>("missing scheme");
@@ -226,7 +226,7 @@ class Parser {
 
 }  // namespace
 
-Parsed<LinkEndpoint> parse_link_endpoint(std::string_view text) {
+hal::Result<LinkEndpoint> parse_link_endpoint(std::string_view text) {
   try {
     return Parser(text, kLinkForms).link();
   } catch (...) {
@@ -234,7 +234,7 @@ Parsed<LinkEndpoint> parse_link_endpoint(std::string_view text) {
   }
 }
 
-Parsed<TelemetryEndpoint> parse_telemetry_endpoint(std::string_view text, bool for_reader) {
+hal::Result<TelemetryEndpoint> parse_telemetry_endpoint(std::string_view text, bool for_reader) {
   try {
     return Parser(text, for_reader ? kReaderTelemetryForms : kBridgeTelemetryForms).telemetry(for_reader);
   } catch (...) {

@@ -48,7 +48,7 @@ TEST_CASE("endpoint: malformed link addresses give one line naming the address a
       {"udpcan:7000:0", "port 0 out of range (1-65535)"},
   };
   for (const auto& [text, why] : cases) {
-    const Parsed<LinkEndpoint> p = parse_link_endpoint(text);
+    const fastnav::hal::Result<LinkEndpoint> p = parse_link_endpoint(text);
     INFO(text);
     CHECK_FALSE(p);
     CHECK(p.error == "endpoint '" + std::string(text) + "': " + why + forms);
@@ -62,9 +62,10 @@ TEST_CASE("endpoint: telemetry forms for the bridge and for a reader") {
   CHECK(std::get<UdpCanEndpoint>(*parse_telemetry_endpoint("udpcan:7100:7101", true).value).tx_id == 0x6F0);
   CHECK(std::get<TcpEndpoint>(*parse_telemetry_endpoint("tcp-listen:127.0.0.1:7200", false).value).listen);
   CHECK_FALSE(std::get<TcpEndpoint>(*parse_telemetry_endpoint("tcp:127.0.0.1:7200", true).value).listen);
-  const Parsed<TelemetryEndpoint> wrong = parse_telemetry_endpoint("tcp:127.0.0.1:7200", false);
+  const fastnav::hal::Result<TelemetryEndpoint> wrong = parse_telemetry_endpoint("tcp:127.0.0.1:7200", false);
   CHECK(wrong.error ==
         "endpoint 'tcp:127.0.0.1:7200': unknown scheme 'tcp' (can:IFACE[:ID], udpcan:LOCAL:PEER[:ID], tcp-listen:HOST:PORT)");
+  CHECK(wrong.kind == fastnav::hal::Failure::bad_input);  // a usage error, not a failure to retry
   CHECK(parse_telemetry_endpoint("can:vcan0:1:2", true).error ==
         "endpoint 'can:vcan0:1:2': too many fields (can:IFACE[:ID], udpcan:LOCAL:PEER[:ID], tcp:HOST:PORT)");
 }

@@ -21,6 +21,8 @@
 #include <string_view>
 #include <variant>
 
+#include "fastnav/hal/result.hpp"
+
 namespace fastnav::bridge {
 
 struct SerialEndpoint {
@@ -54,16 +56,9 @@ struct UdpCanEndpoint {
 using LinkEndpoint = std::variant<SerialEndpoint, TcpEndpoint, PtyEndpointAddress, CanEndpoint, UdpCanEndpoint>;
 using TelemetryEndpoint = std::variant<TcpEndpoint, CanEndpoint, UdpCanEndpoint>;
 
-template <typename T>
-struct Parsed {
-  std::optional<T> value;
-  std::string error;
-  explicit operator bool() const noexcept { return value.has_value(); }
-};
-
-/// A link endpoint (--a/--b). O(length).
-Parsed<LinkEndpoint> parse_link_endpoint(std::string_view text);
+/// A link endpoint (--a/--b); a malformed one is a Failure::bad_input. O(length).
+hal::Result<LinkEndpoint> parse_link_endpoint(std::string_view text);
 /// A telemetry endpoint: `for_reader` takes tcp:HOST:PORT, the bridge tcp-listen:HOST:PORT.
-Parsed<TelemetryEndpoint> parse_telemetry_endpoint(std::string_view text, bool for_reader);
+hal::Result<TelemetryEndpoint> parse_telemetry_endpoint(std::string_view text, bool for_reader);
 
 }  // namespace fastnav::bridge
