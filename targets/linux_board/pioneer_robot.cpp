@@ -95,10 +95,11 @@ cli::OpenedRobot open_pioneer(const std::string& text, const cli::RobotChoice& c
       return out;
     }
     can_stats = std::make_shared<std::function<bridge::LinkStats()>>();
-    opener = [where, &clock, can_stats]() -> pioneer::OpenedLink {
+    opener = [where, &clock, can_stats]() -> pioneer::LinkOpener::result_type {
       bridge::OpenedStream s = open_can_link(where, clock);
       *can_stats = s.stats;
-      return {std::move(s.stream), s.error};
+      if (!s.stream) return pioneer::LinkOpener::result_type::failure(s.error);
+      return pioneer::LinkOpener::result_type::success(std::move(s.stream));
     };
   } else {
     auto address = posix::parse_robot_address(text);
@@ -108,11 +109,7 @@ cli::OpenedRobot open_pioneer(const std::string& text, const cli::RobotChoice& c
       return out;
     }
     const posix::RobotAddress where = (*address.value);
-    opener = [where]() -> pioneer::OpenedLink {
-      auto link = posix::open_robot_link(where, kOpenTimeout);
-      if (!link) return {nullptr, link.error};
-      return {std::move(*link.value), {}};
-    };
+    opener = [where] { return posix::open_robot_link(where, kOpenTimeout); };
     // ARIA's radio-modem string: harmless for a robot (it skips bytes before a header) and
     // needed by the serial-to-radio bridges some Pioneers carry.
     modem_preamble = std::holds_alternative<posix::SerialAddress>(where);

@@ -53,10 +53,10 @@ int main(int argc, char** argv) {
   if (o.world_file.empty()) {
     world.emplace(host_sim::World::room(8.0F, 6.0F, o.resolution_m));
   } else {
-    robot_sim::WorldLoad load = robot_sim::load_world_file(o.world_file, o.resolution_m);
+    hal::Result<robot_sim::WorldFile> load = robot_sim::load_world_file(o.world_file, o.resolution_m);
     if (!load) return fail(2, "fastnav-robot-sim: --world " + load.error);
-    world = std::move(load.world);
-    points = std::move(load.points);
+    world = std::move(load.value->world);
+    points = std::move(load.value->points);
   }
 
   core::Pose2 start{world->centre_m(), 0.0F};

@@ -8,21 +8,21 @@
 #include <vector>
 
 #include "fastnav/host_sim/model/world.hpp"
+#include "fastnav/hal/result.hpp"
 #include "fastnav/maps/load.hpp"
 
 namespace fastnav::robot_sim {
 
-struct WorldLoad {
-  std::optional<host_sim::World> world;
+/// A world file read: the ground-truth world and the map's named points.
+struct WorldFile {
+  host_sim::World world;
   std::vector<maps::MapPoint> points;  ///< the map's goals, docks and homes (ARIA maps)
-  std::string error;                   ///< "path: ..." when world is empty
-  explicit operator bool() const noexcept { return world.has_value(); }
 };
 
 /// Reads `path` with maps::load_map (`resolution_m` > 0: metres per cell for maps that carry
 /// none, and ARIA's raster) into a World whose frame is the map's: the same metres mean the same
 /// place as in `fastnav run --map path`. Errors (unreadable or malformed file, a turned ROS map,
 /// more than kMaxWorldSide cells a side, a bad resolution) are values. O(file size + cells).
-WorldLoad load_world_file(const std::string& path, float resolution_m);
+hal::Result<WorldFile> load_world_file(const std::string& path, float resolution_m);
 
 }  // namespace fastnav::robot_sim

@@ -71,8 +71,9 @@ TEST_CASE("bridge link: PioneerBase drives the emulator through TCP <-> CAN (ISO
   bridge::Relay relay(std::move(robot), std::move(can));
   REQUIRE(relay.start(2 * kMicrosPerSecond));
 
-  pioneer::LinkOpener opener = [&]() -> pioneer::OpenedLink {
-    return {std::make_unique<bridge::CanByteStream>(*controller_node, kClock, ids(0x600, 0x601)), {}};
+  pioneer::LinkOpener opener = [&] {
+    return pioneer::LinkOpener::result_type::success(
+        std::make_unique<bridge::CanByteStream>(*controller_node, kClock, ids(0x600, 0x601)));
   };
   pioneer::PioneerBase base(std::move(opener), kClock);
   REQUIRE(base.connect(10 * kMicrosPerSecond) == BaseStatus::ok);
@@ -138,8 +139,9 @@ TEST_CASE("bridge link: the bridge restarts, the client reports the fault and re
   pioneer::BaseConfig config;
   config.reconnect_interval_us = 200 * kMicrosPerMilli;
   pioneer::PioneerBase base(
-      [&]() -> pioneer::OpenedLink {
-        return {std::make_unique<bridge::CanByteStream>(*controller_node, kClock, ids(0x600, 0x601)), {}};
+      [&] {
+        return pioneer::LinkOpener::result_type::success(
+            std::make_unique<bridge::CanByteStream>(*controller_node, kClock, ids(0x600, 0x601)));
       },
       kClock, config);
   REQUIRE(base.connect(10 * kMicrosPerSecond) == BaseStatus::ok);

@@ -27,18 +27,18 @@ using hal::kMicrosPerSecond;
 const posix::MonotonicClock kClock;
 
 pioneer::LinkOpener tcp_opener(std::uint16_t port) {
-  return [port]() -> pioneer::OpenedLink {
+  return [port]() -> pioneer::LinkOpener::result_type {
     auto s = posix::connect_tcp("127.0.0.1", port, kMicrosPerSecond);
-    if (!s) return {nullptr, s.error};
-    return {std::move(*s.value), {}};
+    if (!s) return pioneer::LinkOpener::result_type::failure(s.error);
+    return pioneer::LinkOpener::result_type::success(std::move(*s.value));
   };
 }
 
 pioneer::LinkOpener serial_opener(const std::string& path) {
-  return [path]() -> pioneer::OpenedLink {
+  return [path]() -> pioneer::LinkOpener::result_type {
     auto s = posix::open_serial(path, 9600);
-    if (!s) return {nullptr, s.error};
-    return {std::move(*s.value), {}};
+    if (!s) return pioneer::LinkOpener::result_type::failure(s.error);
+    return pioneer::LinkOpener::result_type::success(std::move(*s.value));
   };
 }
 

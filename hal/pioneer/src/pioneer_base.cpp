@@ -9,6 +9,14 @@ namespace {
 // How often the service thread looks at the link. SIPs come every 100 ms; 5 ms keeps their
 // latency small without holding the lock while waiting.
 constexpr auto kServicePeriod = std::chrono::milliseconds(5);
+
+/// The opener's stream, or null with `error` saying why (an opener that succeeds with no stream
+/// is a failure too).
+std::unique_ptr<hal::ByteStream> take_stream(LinkOpener::result_type opened, std::string& error) {
+  if (opened && *opened.value) return std::move(*opened.value);
+  error = opened ? "the link opener gave no stream" : opened.error;
+  return nullptr;
+}
 }  // namespace
 
 PioneerBase::PioneerBase(LinkOpener opener, const hal::Clock& clock, BaseConfig config)
@@ -32,14 +40,15 @@ hal::BaseStatus PioneerBase::connect(hal::Micros timeout_us) {
       if (left <= 0) return last;
       std::this_thread::sleep_for(std::chrono::microseconds(std::min(left, config_.connect_retry_interval_us)));
     }
-    OpenedLink opened = opener_();
+    std::string open_error;
+    std::unique_ptr<hal::ByteStream> stream = take_stream(opener_(), open_error);
     std::lock_guard lock(mutex_);
-    if (!opened.stream) {
-      health_.last_error = opened.error;
+    if (!stream) {
+      health_.last_error = open_error;
       last = hal::BaseStatus::io_error;
       continue;
     }
-    auto session = std::make_unique<PioneerSession>(*opened.stream, clock_, config_.session);
+    auto session = std::make_unique<PioneerSession>(*stream, clock_, config_.session);
     const hal::BaseStatus s = session->open(std::max<hal::Micros>(deadline - clock_.now_us(), 0));
     if (s == hal::BaseStatus::refused) {
       health_.last_error = std::string(session->fault_reason());
@@ -50,7 +59,7 @@ hal::BaseStatus PioneerBase::connect(hal::Micros timeout_us) {
       last = s;
       continue;
     }
-    link_ = std::move(opened.stream);
+    link_ = std::move(stream);
     session_ = std::move(session);
     break;
   }
@@ -109,13 +118,14 @@ void PioneerBase::run() {
       std::lock_guard lock(mutex_);
       if (stopping_) return;
     }
-    OpenedLink opened = opener_();
-    if (!opened.stream) {
+    std::string open_error;
+    std::unique_ptr<hal::ByteStream> stream = take_stream(opener_(), open_error);
+    if (!stream) {
       std::lock_guard lock(mutex_);
-      health_.last_error = opened.error;
+      health_.last_error = open_error;
       continue;
     }
-    auto session = std::make_unique<PioneerSession>(*opened.stream, clock_, config_.session);
+    auto session = std::make_unique<PioneerSession>(*stream, clock_, config_.session);
     if (previous) session->continue_from(*previous);
     const hal::BaseStatus s = session->open(config_.reconnect_timeout_us);
     std::lock_guard lock(mutex_);
@@ -123,7 +133,7 @@ void PioneerBase::run() {
       health_.last_error = std::string("reconnect handshake: ") + hal::to_string(s);
       continue;
     }
-    link_ = std::move(opened.stream);
+    link_ = std::move(stream);
     session_ = std::move(session);
     identity_ = session_->identity();
     // The robot stays stopped after a reconnect; only the motors' state is restored, so the

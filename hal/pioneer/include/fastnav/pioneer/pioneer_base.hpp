@@ -13,17 +13,14 @@
 #include <vector>
 
 #include "fastnav/hal/byte_stream.hpp"
+#include "fastnav/hal/result.hpp"
 #include "fastnav/hal/robot_base.hpp"
 #include "fastnav/pioneer/session.hpp"
 
 namespace fastnav::pioneer {
 
-/// Opens (or reopens) the transport: a stream, or a one-line reason why not.
-struct OpenedLink {
-  std::unique_ptr<hal::ByteStream> stream;
-  std::string error;
-};
-using LinkOpener = std::function<OpenedLink()>;
+/// Opens (or reopens) the transport: a stream, or a one-line reason why not (LinkOpener::result_type).
+using LinkOpener = std::function<hal::Result<std::unique_ptr<hal::ByteStream>>()>;
 
 struct BaseConfig {
   /// The session's settings; its params and params_file are set from the two below.
