@@ -8,14 +8,28 @@ include_guard(GLOBAL)
 #   [DEPENDS <targets...>]                 public: its headers include theirs
 #   [PRIVATE_DEPENDS <targets...>]         used by its sources only
 #   [PRIVATE_INCLUDES <dirs...>]           e.g. src/ for headers the sources share
+#   [INCLUDE_DIR <dir>]                    the public include folder, when it is not the
+#                                          folder's include/ (a file included from other
+#                                          folders, as app/maps/maps_text.cmake is)
 #   [STATIC_RULES])                        the core's rules: -fno-exceptions -fno-rtti (code
 #                                          that is flashed: core, codecs, the controller)
-# The folder's include/ (when it has one) is the public include folder; the project's warnings
-# apply to the sources.
+# The folder's include/ (when it has one) is the public include folder unless INCLUDE_DIR names
+# another (which must exist); the project's warnings apply to the sources. SOURCES and
+# PRIVATE_INCLUDES are relative to the calling folder (absolute in a file included from others).
 function(fastnav_add_module name)
-  cmake_parse_arguments(PARSE_ARGV 1 M "STATIC_RULES" "" "SOURCES;DEPENDS;PRIVATE_DEPENDS;PRIVATE_INCLUDES")
+  cmake_parse_arguments(PARSE_ARGV 1 M "STATIC_RULES" "INCLUDE_DIR" "SOURCES;DEPENDS;PRIVATE_DEPENDS;PRIVATE_INCLUDES")
+  if(M_UNPARSED_ARGUMENTS)
+    message(FATAL_ERROR "fastnav_add_module(${name}): unknown arguments: ${M_UNPARSED_ARGUMENTS}")
+  endif()
   set(_target fastnav_${name})
-  set(_include ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  if(M_INCLUDE_DIR)
+    cmake_path(ABSOLUTE_PATH M_INCLUDE_DIR BASE_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR} OUTPUT_VARIABLE _include)
+    if(NOT IS_DIRECTORY ${_include})
+      message(FATAL_ERROR "fastnav_add_module(${name}): INCLUDE_DIR ${_include} is not a folder")
+    endif()
+  else()
+    set(_include ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  endif()
   if(NOT M_SOURCES)
     add_library(${_target} INTERFACE)
     if(EXISTS ${_include})
@@ -51,6 +65,9 @@ function(fastnav_add_tests exe)
     return()
   endif()
   cmake_parse_arguments(PARSE_ARGV 1 T "COUNT_ALLOCATIONS" "PREFIX;TIMEOUT" "SOURCES;DEPENDS;INCLUDES;DEFINITIONS")
+  if(T_UNPARSED_ARGUMENTS)
+    message(FATAL_ERROR "fastnav_add_tests(${exe}): unknown arguments: ${T_UNPARSED_ARGUMENTS}")
+  endif()
   if(NOT T_PREFIX OR NOT T_SOURCES)
     message(FATAL_ERROR "fastnav_add_tests(${exe}): PREFIX and SOURCES are required")
   endif()
