@@ -46,10 +46,10 @@ if(FASTNAV_BUILD_TESTS)
   target_link_libraries(fastnav_test_main PUBLIC Catch2::Catch2)
   target_include_directories(fastnav_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tests/support)
   # The recorded Pioneer session's reader, for every suite that replays it.
-  add_library(fastnav_test_hexlog STATIC tests/support/fastnav_test/hexlog.cpp)
-  target_include_directories(fastnav_test_hexlog PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tests/support)
+  fastnav_add_module(test_hexlog
+    SOURCES tests/support/fastnav_test/hexlog.cpp
+    INCLUDE_DIR tests/support)
   target_compile_definitions(fastnav_test_hexlog PUBLIC FASTNAV_SHARED_DIR="${FASTNAV_SHARED_DIR}")
-  target_link_libraries(fastnav_test_hexlog PRIVATE fastnav_warnings)
 endif()
 
 # Fixed-size Eigen for the core; found here so every folder sees the same imported target.

@@ -3,24 +3,24 @@
 include(cli_robot.cmake)
 fastnav_add_cli_robot(MAP_READER known_map.cpp MAPS fastnav::maps)
 
-add_library(fastnav_cli STATIC
-  src/cli.cpp
-  src/names.cpp
-  src/workspace.cpp
-  src/cmd_scen.cpp
-  src/cmd_bench.cpp
-  src/cmd_demo.cpp
-  src/cmd_occupancy_eval.cpp
-  src/cmd_replan_bench.cpp
-  src/cmd_sim.cpp
-  src/sim_run.cpp
-  src/map_input.cpp
-  src/cmd_plan.cpp
-  src/cmd_sweep.cpp
-  src/cmd_bridge.cpp)
-add_library(fastnav::cli ALIAS fastnav_cli)
-target_include_directories(fastnav_cli PUBLIC include PRIVATE src)
+fastnav_add_module(cli
+  SOURCES
+    src/cli.cpp
+    src/names.cpp
+    src/workspace.cpp
+    src/cmd_scen.cpp
+    src/cmd_bench.cpp
+    src/cmd_demo.cpp
+    src/cmd_occupancy_eval.cpp
+    src/cmd_replan_bench.cpp
+    src/cmd_sim.cpp
+    src/sim_run.cpp
+    src/map_input.cpp
+    src/cmd_plan.cpp
+    src/cmd_sweep.cpp
+    src/cmd_bridge.cpp
+  PRIVATE_INCLUDES src
+  DEPENDS fastnav::cli_robot fastnav::core fastnav::hal
+  PRIVATE_DEPENDS fastnav::maps fastnav::peers fastnav::navigator fastnav::scenarios fastnav::render fastnav::offline
+    CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(fastnav_cli PRIVATE FASTNAV_DEFAULT_DATA_DIR="${FASTNAV_SHARED_DIR}/movingai")
-target_link_libraries(fastnav_cli
-  PUBLIC fastnav::cli_robot fastnav::core fastnav::hal
-  PRIVATE fastnav::maps fastnav::peers fastnav::navigator fastnav::scenarios fastnav::render fastnav::offline CLI11::CLI11 nlohmann_json::nlohmann_json fastnav_warnings)

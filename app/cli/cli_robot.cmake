@@ -9,21 +9,22 @@ find_package(nlohmann_json 3 REQUIRED)
 
 function(fastnav_add_cli_robot)
   cmake_parse_arguments(PARSE_ARGV 0 arg "" "MAP_READER" "MAPS")
+  # Called from app/cli or from targets/linux_arm: the paths are app/cli's own.
   set(_dir ${PROJECT_SOURCE_DIR}/app/cli)
-  add_library(fastnav_cli_robot STATIC
-    ${_dir}/src/tool.cpp
-    ${_dir}/src/robot_commands.cpp
-    ${_dir}/src/cmd_probe.cpp
-    ${_dir}/src/cmd_run.cpp
-    ${_dir}/src/option_checks.cpp
-    ${_dir}/src/robot_options.cpp
-    ${_dir}/src/profile_overrides.cpp
-    ${_dir}/src/stats.cpp
-    ${_dir}/src/text_numbers.cpp
-    ${_dir}/src/${arg_MAP_READER})
-  add_library(fastnav::cli_robot ALIAS fastnav_cli_robot)
-  target_include_directories(fastnav_cli_robot PUBLIC ${_dir}/include PRIVATE ${_dir}/src)
-  target_link_libraries(fastnav_cli_robot
-    PUBLIC fastnav::core fastnav::hal CLI11::CLI11
-    PRIVATE ${arg_MAPS} fastnav::navigator nlohmann_json::nlohmann_json fastnav_warnings)
+  fastnav_add_module(cli_robot
+    SOURCES
+      ${_dir}/src/tool.cpp
+      ${_dir}/src/robot_commands.cpp
+      ${_dir}/src/cmd_probe.cpp
+      ${_dir}/src/cmd_run.cpp
+      ${_dir}/src/option_checks.cpp
+      ${_dir}/src/robot_options.cpp
+      ${_dir}/src/profile_overrides.cpp
+      ${_dir}/src/stats.cpp
+      ${_dir}/src/text_numbers.cpp
+      ${_dir}/src/${arg_MAP_READER}
+    INCLUDE_DIR ${_dir}/include
+    PRIVATE_INCLUDES ${_dir}/src
+    DEPENDS fastnav::core fastnav::hal CLI11::CLI11
+    PRIVATE_DEPENDS ${arg_MAPS} fastnav::navigator nlohmann_json::nlohmann_json)
 endfunction()

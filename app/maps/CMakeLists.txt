@@ -33,18 +33,17 @@ include(maps_text.cmake)  # fastnav::maps_text: Moving AI, ARIA and the core fra
 set(_maps_other_readers ${FASTNAV_MAPS_READER_SOURCES})
 get_target_property(_maps_text_sources fastnav_maps_text SOURCES)
 list(REMOVE_ITEM _maps_other_readers ${_maps_text_sources})
-add_library(fastnav_maps STATIC
-  ${_maps_other_readers}
-  src/write_ros_map.cpp
-  src/write_image_map.cpp
-  src/write_movingai.cpp)
-add_library(fastnav::maps ALIAS fastnav_maps)
-target_include_directories(fastnav_maps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(fastnav_maps PUBLIC fastnav::core fastnav::maps_text
-  PRIVATE fastnav::png yaml-cpp PNG::PNG fastnav_netpbm fastnav_warnings)
+fastnav_add_module(maps
+  SOURCES
+    ${_maps_other_readers}
+    src/write_ros_map.cpp
+    src/write_image_map.cpp
+    src/write_movingai.cpp
+  DEPENDS fastnav::core fastnav::maps_text
+  PRIVATE_DEPENDS fastnav::png yaml-cpp PNG::PNG fastnav_netpbm)
 
-if(FASTNAV_BUILD_TESTS)
-  add_executable(maps_tests
+fastnav_add_tests(maps_tests PREFIX "maps: "
+  SOURCES
     tests/test_movingai_parse.cpp
     tests/test_movingai_shared.cpp
     tests/test_occupancy_image.cpp
@@ -56,11 +55,9 @@ if(FASTNAV_BUILD_TESTS)
     tests/test_map_writers.cpp
     tests/test_round_trip.cpp
     tests/test_named_points.cpp
-    tests/test_core_grid.cpp)
-  target_include_directories(maps_tests PRIVATE tests src)
-  target_link_libraries(maps_tests PRIVATE fastnav_test_main fastnav::maps fastnav::core fastnav::png PNG::PNG fastnav_warnings)
-  target_compile_definitions(maps_tests PRIVATE FASTNAV_SHARED_DIR="${FASTNAV_SHARED_DIR}")
-  catch_discover_tests(maps_tests TEST_PREFIX "maps: ")
-endif()
+    tests/test_core_grid.cpp
+  INCLUDES tests src
+  DEFINITIONS FASTNAV_SHARED_DIR="${FASTNAV_SHARED_DIR}"
+  DEPENDS fastnav::maps fastnav::core fastnav::png PNG::PNG)
 
 include(cmake/fuzz_maps.cmake)  # tests/fuzz/fuzz_movingai.cpp, fuzz_ros_yaml.cpp, fuzz_map_image.cpp, fuzz_aria_map.cpp

@@ -4,13 +4,14 @@
 # alone. Included from either folder, so its paths are this file's own.
 include_guard(GLOBAL)
 set(_maps_dir ${CMAKE_CURRENT_LIST_DIR})
-add_library(fastnav_maps_text STATIC
-  ${_maps_dir}/src/movingai.cpp
-  ${_maps_dir}/src/aria_map.cpp
-  ${_maps_dir}/src/load_text.cpp
-  ${_maps_dir}/src/loaded_map.cpp
-  ${_maps_dir}/src/core_grid.cpp
-  ${_maps_dir}/src/file_bytes.cpp)
-add_library(fastnav::maps_text ALIAS fastnav_maps_text)
-target_include_directories(fastnav_maps_text PUBLIC ${_maps_dir}/include PRIVATE ${_maps_dir}/src)
-target_link_libraries(fastnav_maps_text PUBLIC fastnav::core PRIVATE fastnav_warnings)
+fastnav_add_module(maps_text
+  SOURCES
+    ${_maps_dir}/src/movingai.cpp
+    ${_maps_dir}/src/aria_map.cpp
+    ${_maps_dir}/src/load_text.cpp
+    ${_maps_dir}/src/loaded_map.cpp
+    ${_maps_dir}/src/core_grid.cpp
+    ${_maps_dir}/src/file_bytes.cpp
+  INCLUDE_DIR ${_maps_dir}/include
+  PRIVATE_INCLUDES ${_maps_dir}/src
+  DEPENDS fastnav::core)

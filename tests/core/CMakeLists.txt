@@ -1,39 +1,37 @@
 # Unit tests beside the module they test (PX4 style).
-add_executable(core_tests
-  test_grid.cpp
-  test_planner_reference.cpp
-  test_planner_property.cpp
-  test_planner_expanded.cpp
-  test_sonar.cpp
-  test_occupancy.cpp
-  test_costmap.cpp
-  test_follower.cpp
-  test_limiter.cpp
-  test_dstar_lite.cpp
-  test_compact_planner.cpp   # the microcontroller variants against the originals
-  test_planner_fingerprint.cpp  # the answers before the one search, query by query
-  test_compact_costmap.cpp
-  test_swept_disc.cpp)
 # The tests' sonar ring is the 2DX's from the Pioneer robot table (static data over the core).
 set(_robot_table ${PROJECT_SOURCE_DIR}/hal/pioneer/src/robot_table.cpp)
-target_sources(core_tests PRIVATE ${_robot_table})
-target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/hal/pioneer/include)
-target_link_libraries(core_tests PRIVATE fastnav_test_main fastnav::core Catch2::Catch2 fastnav_warnings)
-catch_discover_tests(core_tests TEST_PREFIX "core: ")
+fastnav_add_tests(core_tests PREFIX "core: "
+  SOURCES
+    test_grid.cpp
+    test_planner_reference.cpp
+    test_planner_property.cpp
+    test_planner_expanded.cpp
+    test_sonar.cpp
+    test_occupancy.cpp
+    test_costmap.cpp
+    test_follower.cpp
+    test_limiter.cpp
+    test_dstar_lite.cpp
+    test_compact_planner.cpp   # the microcontroller variants against the originals
+    test_planner_fingerprint.cpp  # the answers before the one search, query by query
+    test_compact_costmap.cpp
+    test_swept_disc.cpp
+    ${_robot_table}
+  INCLUDES ${PROJECT_SOURCE_DIR}/hal/pioneer/include
+  DEPENDS fastnav::core)
 
 # The no-allocation proof: its own executable, because it replaces the global operator new and
-# delete and wraps the C allocator. The wrap is a link option of this executable only, never of
-# the core library (whose objects are linked in here, so their allocator calls are wrapped too).
-add_executable(core_alloc_tests
-  test_no_alloc.cpp
-  test_compact_no_alloc.cpp
-  alloc_counter.cpp)
-target_sources(core_alloc_tests PRIVATE ${_robot_table})
-target_include_directories(core_alloc_tests PRIVATE ${PROJECT_SOURCE_DIR}/hal/pioneer/include)
-target_link_libraries(core_alloc_tests PRIVATE fastnav_test_main fastnav::core Catch2::Catch2 fastnav_warnings)
-target_link_options(core_alloc_tests PRIVATE
-  "LINKER:--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free,--wrap=aligned_alloc,--wrap=posix_memalign")
-catch_discover_tests(core_alloc_tests TEST_PREFIX "core: ")
+# delete and wraps the C allocator (COUNT_ALLOCATIONS: alloc_counter.cpp). The wrap is a link
+# option of this executable only, never of the core library (whose objects are linked in here,
+# so their allocator calls are wrapped too).
+fastnav_add_tests(core_alloc_tests PREFIX "core: " COUNT_ALLOCATIONS
+  SOURCES
+    test_no_alloc.cpp
+    test_compact_no_alloc.cpp
+    ${_robot_table}
+  INCLUDES ${PROJECT_SOURCE_DIR}/hal/pioneer/include
+  DEPENDS fastnav::core)
 
 # The core's compile flags. At configure time: fastnav_core must carry -fno-exceptions and
 # -fno-rtti. At test time: with exactly those options, a throw, a typeid and a dynamic_cast

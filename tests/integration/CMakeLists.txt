@@ -1,14 +1,13 @@
 # Integration: the Pioneer client against the robot emulator on a simulated wire, over real
 # TCP loopback and a real pty, through a damaging proxy; and the tools end to end.
-add_executable(integration_tests
-  test_session_sim.cpp
-  test_link_real.cpp
-  support/fault_proxy.cpp
-  support/emulator_server.cpp)
-target_include_directories(integration_tests PRIVATE support)
-target_link_libraries(integration_tests PRIVATE
-  fastnav_test_main fastnav::pioneer fastnav::host_sim fastnav::posix fastnav_warnings)
-catch_discover_tests(integration_tests TEST_PREFIX "integration: " PROPERTIES TIMEOUT 300)
+fastnav_add_tests(integration_tests PREFIX "integration: " TIMEOUT 300
+  SOURCES
+    test_session_sim.cpp
+    test_link_real.cpp
+    support/fault_proxy.cpp
+    support/emulator_server.cpp
+  INCLUDES support
+  DEPENDS fastnav::pioneer fastnav::host_sim fastnav::posix)
 
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(check_probe ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_probe.py
@@ -52,13 +51,12 @@ add_test(NAME "models: a profile faster than the robot's CONFIG is clamped, and 
 # --- The host bridge (issue #7) ---------------------------------------------------------
 # On the host (no AF_CAN): a Pioneer session through two bridges over the UDP stand-in for
 # vcan, the in-process tunnel with PioneerBase, and the tools end to end.
-add_executable(bridge_integration_tests
-  test_bridge_link.cpp
-  support/emulator_server.cpp)
-target_include_directories(bridge_integration_tests PRIVATE support)
-target_link_libraries(bridge_integration_tests PRIVATE
-  fastnav_test_main fastnav::bridge fastnav::pioneer fastnav::host_sim fastnav::posix fastnav_warnings)
-catch_discover_tests(bridge_integration_tests TEST_PREFIX "integration: " PROPERTIES TIMEOUT 300)
+fastnav_add_tests(bridge_integration_tests PREFIX "integration: " TIMEOUT 300
+  SOURCES
+    test_bridge_link.cpp
+    support/emulator_server.cpp
+  INCLUDES support
+  DEPENDS fastnav::bridge fastnav::pioneer fastnav::host_sim fastnav::posix)
 
 set(check_bridge ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_bridge.py
     $<TARGET_FILE:fastnav> $<TARGET_FILE:fastnav-robot-sim>)

@@ -9,13 +9,15 @@ target_include_directories(fastnav_cortex_m_scenario INTERFACE ${CMAKE_CURRENT_S
 target_link_libraries(fastnav_cortex_m_scenario INTERFACE fastnav::core)
 target_compile_definitions(fastnav_cortex_m_scenario INTERFACE EIGEN_NO_MALLOC)
 
-if(FASTNAV_BUILD_TESTS AND NOT CMAKE_SYSTEM_NAME STREQUAL "Generic")
-  add_executable(cortex_m_scenario_tests test_scenario.cpp)
-  target_link_libraries(cortex_m_scenario_tests PRIVATE fastnav_test_main fastnav_cortex_m_scenario fastnav_warnings)
+if(NOT CMAKE_SYSTEM_NAME STREQUAL "Generic")
+  set(_sources test_scenario.cpp)
+  set(_depends fastnav_cortex_m_scenario)
   if(TARGET fastnav::scenarios)
     # On the host: the constant tables are the app's paper room, cell for cell.
-    target_sources(cortex_m_scenario_tests PRIVATE test_paper_room_tables.cpp)
-    target_link_libraries(cortex_m_scenario_tests PRIVATE fastnav::scenarios)
+    list(APPEND _sources test_paper_room_tables.cpp)
+    list(APPEND _depends fastnav::scenarios)
   endif()
-  catch_discover_tests(cortex_m_scenario_tests TEST_PREFIX "cortex_m: " PROPERTIES TIMEOUT 300)
+  fastnav_add_tests(cortex_m_scenario_tests PREFIX "cortex_m: " TIMEOUT 300
+    SOURCES ${_sources}
+    DEPENDS ${_depends})
 endif()
