@@ -74,6 +74,22 @@ class Child {
     REQUIRE(rc == 0);
   }
   ~Child() { stop(); }
+  /// The exit status of a process that ends by itself, waiting up to `seconds`; then stop().
+  /// (A process that has printed its result may still be shutting down: a SIGTERM then
+  /// would kill it, and say nothing of how it would have ended.)
+  int wait_exit(double seconds) {
+    if (pid_ <= 0) return status_;
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (std::chrono::steady_clock::now() < end) {
+      int st = 0;
+      if (::waitpid(pid_, &st, WNOHANG) == pid_) {
+        pid_ = -1;
+        return status_ = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    return stop();
+  }
   /// SIGTERM and the exit status (or -1 if it had to be killed).
   int stop() {
     if (pid_ <= 0) return status_;
@@ -332,7 +348,7 @@ TEST_CASE("vcan: a Pioneer session tunnelled over vcan0: fastnav-robot-sim, fast
   CHECK(j["drive_dx_mm"].get<double>() <= 470.0);
   CHECK(j["drive_dtheta_deg"].get<double>() >= 32.0);
   CHECK(j["drive_dtheta_deg"].get<double>() <= 46.0);
-  CHECK(probe.stop() == 0);
+  CHECK(probe.wait_exit(30.0) == 0);  // it ends by itself once it has reported
   REQUIRE(log_says("/tmp/telemetry.out", "\"state\"", 30));
   telemetry.stop();
   std::istringstream lines(telemetry.out());
@@ -373,7 +389,7 @@ nlohmann::json probe_drive(const std::string& fastnav, const std::string& robot,
   const bool done = log_says(log + ".out", "}", 90);
   INFO("probe stderr: " << probe.err());
   REQUIRE(done);
-  CHECK(probe.stop() == 0);
+  CHECK(probe.wait_exit(30.0) == 0);  // it ends by itself once it has reported
   return nlohmann::json::parse(probe.out());
 }
 
@@ -391,7 +407,9 @@ TEST_CASE("vcan: the bridge waits for its CAN interface, and uses it again after
   REQUIRE(log_says("/tmp/bridge-5.err", "can:vcan5:0x601:0x600: up", 20));
   const nlohmann::json first = probe_drive(fastnav, "can:vcan5", "/tmp/probe-5a");
   CHECK(first["connected"] == true);
-  CHECK(first["drive_dx_mm"].get<double>() >= 300.0);
+  // That the robot drove through the bridge, not how far: the 1 s drive's length follows the
+  // emulated CPU's timing (292 mm was seen under load; 420 mm is usual).
+  CHECK(first["drive_dx_mm"].get<double>() >= 200.0);
 
   REQUIRE(std::system("ip link set down vcan5") == 0);  // taken down under the bridge
   CHECK(log_says("/tmp/bridge-5.err", "can:vcan5:0x601:0x600: lost:", 20));
@@ -399,7 +417,7 @@ TEST_CASE("vcan: the bridge waits for its CAN interface, and uses it again after
   REQUIRE(log_says("/tmp/bridge-5.err", "can:vcan5:0x601:0x600: up again", 20));
   const nlohmann::json second = probe_drive(fastnav, "can:vcan5", "/tmp/probe-5b");
   CHECK(second["connected"] == true);
-  CHECK(second["drive_dx_mm"].get<double>() >= 300.0);
+  CHECK(second["drive_dx_mm"].get<double>() >= 200.0);
 
   REQUIRE(std::system("ip link delete vcan5") == 0);  // gone, then made again
   CHECK(log_says("/tmp/bridge-5.err", "no such network interface", 20));
