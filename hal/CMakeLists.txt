@@ -5,3 +5,4 @@ fastnav_add_module(hal DEPENDS fastnav::core)
 add_subdirectory(pioneer)  # the Pioneer protocol (codec, SIP) and the client backend
 add_subdirectory(posix)    # serial (termios), TCP, pty, monotonic clock
 add_subdirectory(bridge)   # the host bridge: ISO-TP over CAN, the relay, telemetry
+add_subdirectory(host_link)  # the host link to the firmware: framing with CRC, versioned messages
