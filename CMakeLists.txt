@@ -44,6 +44,12 @@ if(FASTNAV_BUILD_TESTS)
   include(Catch)
   add_library(fastnav_test_main OBJECT tests/catch_main.cpp)
   target_link_libraries(fastnav_test_main PUBLIC Catch2::Catch2)
+  # Catch2's runner is third-party code that no test measures: unoptimised and uninstrumented
+  # it compiles in a tenth of the time (18 s against 194 s in the ASan build, 34 s in Release).
+  set_source_files_properties(tests/catch_main.cpp PROPERTIES COMPILE_OPTIONS "-O0;-g0;-fno-sanitize=all")
+  # Every module's own test executables (fastnav_add_tests, the fuzzers' standalone replays):
+  # what `ctest -L module` runs, without the tools the end-to-end tests start.
+  add_custom_target(fastnav_module_tests)
   target_include_directories(fastnav_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tests/support)
   # The recorded Pioneer session's reader, for every suite that replays it.
   fastnav_add_module(test_hexlog

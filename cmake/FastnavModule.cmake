@@ -51,6 +51,7 @@ function(fastnav_add_module name)
 endfunction()
 
 # fastnav_add_tests(<executable>           a Catch2 executable; each TEST_CASE becomes a CTest test
+#                                          labelled `module`, built by target fastnav_module_tests
 #   PREFIX "<text>"                         the tests' names start with it ("navigator: ")
 #   SOURCES <files...>
 #   [DEPENDS <targets...>]                  what the tests link besides the Catch2 main
@@ -81,9 +82,10 @@ function(fastnav_add_tests exe)
     target_link_options(${exe} PRIVATE
       "LINKER:--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free,--wrap=aligned_alloc,--wrap=posix_memalign")
   endif()
+  add_dependencies(fastnav_module_tests ${exe})
+  set(_properties LABELS module)
   if(T_TIMEOUT)
-    catch_discover_tests(${exe} TEST_PREFIX "${T_PREFIX}" PROPERTIES TIMEOUT ${T_TIMEOUT})
-  else()
-    catch_discover_tests(${exe} TEST_PREFIX "${T_PREFIX}")
+    list(APPEND _properties TIMEOUT ${T_TIMEOUT})
   endif()
+  catch_discover_tests(${exe} TEST_PREFIX "${T_PREFIX}" PROPERTIES ${_properties})
 endfunction()
