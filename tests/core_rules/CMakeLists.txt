@@ -8,6 +8,12 @@ set(_fixtures ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
 add_test(NAME "core_rules: core is heap and exception free"
   COMMAND ${Python3_EXECUTABLE} ${_checker} ${PROJECT_SOURCE_DIR}/core)
 
+# The other code that is flashed keeps the same rules.
+add_test(NAME "core_rules: the host link's codec (hal/host_link) is heap and exception free"
+  COMMAND ${Python3_EXECUTABLE} ${_checker} ${PROJECT_SOURCE_DIR}/hal/host_link/include ${PROJECT_SOURCE_DIR}/hal/host_link/src)
+add_test(NAME "core_rules: the firmware's parts (app/firmware) are heap and exception free"
+  COMMAND ${Python3_EXECUTABLE} ${_checker} ${PROJECT_SOURCE_DIR}/app/firmware/include ${PROJECT_SOURCE_DIR}/app/firmware/src)
+
 add_test(NAME "core_rules: checker catches a planted violation"
   COMMAND ${Python3_EXECUTABLE} ${_checker} ${_fixtures}/bad)
 set_tests_properties("core_rules: checker catches a planted violation" PROPERTIES WILL_FAIL TRUE)

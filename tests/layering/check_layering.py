@@ -51,6 +51,7 @@ LAYERS: dict[str, tuple[str, ...]] = {
     "sim model": ("host_sim/model/",),
     "sim backend": ("host_sim/backend/",),
     "controller": ("app/navigator/",),
+    "firmware app": ("app/firmware/",),
     "app": ("app/",),
     "targets": ("targets/",),
 }
@@ -76,6 +77,9 @@ RULES: dict[str, tuple[tuple[str, ...] | str, str]] = {
                     "its model"),
     "controller": (("core", "hal interfaces"),
                    "the controller is flashed: core and the interfaces, no host tool (maps, scenarios, ...)"),
+    "firmware app": (("core", "hal interfaces", "controller", "host link codec"),
+                     "the firmware's parts around the controller are flashed too: core, the interfaces, "
+                     "the controller, the host link's codec"),
     "app": (("core", "hal interfaces", "controller"),
             "the host tools: core, the interfaces and the controller; never a backend or the simulator"),
     "targets": (ANYTHING, "the composition roots build the backends and hand them to the app"),

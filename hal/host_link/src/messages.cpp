@@ -109,6 +109,7 @@ const char* to_string(ErrorCode e) noexcept {
     case ErrorCode::map_crc: return "map_crc";
     case ErrorCode::outside_map: return "outside_map";
     case ErrorCode::no_map: return "no_map";
+    case ErrorCode::no_start: return "no_start";
   }
   return "unknown";
 }

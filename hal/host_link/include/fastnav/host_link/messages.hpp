@@ -55,8 +55,9 @@ enum class ErrorCode : std::uint8_t {
   map_out_of_order = 6, ///< a chunk not at the next expected offset, or no map_begin before it
   map_incomplete = 7,   ///< map_end before every cell arrived
   map_crc = 8,          ///< map_end's CRC does not match the cells received
-  outside_map = 9,      ///< a start or goal outside the map or in a blocked cell
+  outside_map = 9,      ///< a start outside the map or in an obstacle, or a goal outside the map
   no_map = 10,          ///< no complete map yet
+  no_start = 11,        ///< a goal before any start on this map
 };
 /// "unknown_type", "malformed", ...; "unknown" otherwise. O(1).
 const char* to_string(ErrorCode e) noexcept;
