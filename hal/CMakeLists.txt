@@ -2,6 +2,9 @@
 # Backends are separate libraries; a composition root in targets/ links the ones it uses.
 fastnav_add_module(hal DEPENDS fastnav::core)
 
-add_subdirectory(pioneer)  # the Pioneer protocol (codec, SIP) and the client backend
-add_subdirectory(posix)    # serial (termios), TCP, pty, monotonic clock
-add_subdirectory(bridge)   # the host bridge: ISO-TP over CAN, the relay, telemetry
+add_subdirectory(mcu)      # the microcontroller's: SysTick clock, CMSDK UART and watchdog, faults
+if(NOT CMAKE_SYSTEM_NAME STREQUAL "Generic")  # the backends that need an operating system
+  add_subdirectory(pioneer)  # the Pioneer protocol (codec, SIP) and the client backend
+  add_subdirectory(posix)    # serial (termios), TCP, pty, monotonic clock
+  add_subdirectory(bridge)   # the host bridge: ISO-TP over CAN, the relay, telemetry
+endif()

@@ -11,6 +11,8 @@ if(NOT FASTNAV_CPU)
 endif()
 
 add_subdirectory(scenario)
+# The HAL interfaces and the microcontroller's backends (hal/mcu): the only backends built here.
+add_subdirectory(${PROJECT_SOURCE_DIR}/hal ${CMAKE_BINARY_DIR}/hal)
 
 set(_bare_metal_compile -fno-exceptions -fno-rtti -fno-threadsafe-statics -ffunction-sections -fdata-sections)
 # The core's objects, section by section, so the linker drops what the image does not call.
@@ -23,7 +25,7 @@ set(_bare_metal_link -nostdlib -T ${_linker_script} LINKER:--gc-sections)
 add_library(fastnav_cortex_m_runtime OBJECT startup.cpp semihosting.cpp runtime.cpp)
 target_include_directories(fastnav_cortex_m_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(fastnav_cortex_m_runtime PRIVATE ${_bare_metal_compile})
-target_link_libraries(fastnav_cortex_m_runtime PRIVATE fastnav_warnings)
+target_link_libraries(fastnav_cortex_m_runtime PUBLIC fastnav::mcu PRIVATE fastnav_warnings)
 set_source_files_properties(runtime.cpp PROPERTIES COMPILE_OPTIONS "-ffreestanding;-fno-tree-loop-distribute-patterns")
 
 # fastnav_cortex_m_image(NAME SOURCES...): an image linked like the real one.
@@ -34,10 +36,23 @@ function(fastnav_cortex_m_image name)
   target_link_options(${name} PRIVATE ${_bare_metal_link} LINKER:-Map=$<TARGET_FILE_DIR:${name}>/${name}.map)
   # The startup's objects go in whole (the vector table); libm and libgcc come last.
   target_link_libraries(${name} PRIVATE
-    fastnav_cortex_m_runtime fastnav_cortex_m_scenario fastnav::core fastnav_warnings m gcc)
+    fastnav_cortex_m_runtime fastnav_cortex_m_scenario fastnav::mcu fastnav::core fastnav_warnings m gcc)
 endfunction()
 
 fastnav_cortex_m_image(fastnav-cortex-m main.cpp)
+
+# The board (board/): mps2-an386 from hal/mcu's backends, with its interrupt vectors.
+add_library(fastnav_cortex_m_board OBJECT board/board.cpp)
+target_include_directories(fastnav_cortex_m_board PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/board)
+target_compile_options(fastnav_cortex_m_board PRIVATE ${_bare_metal_compile})
+target_link_libraries(fastnav_cortex_m_board PUBLIC fastnav_cortex_m_runtime fastnav::mcu PRIVATE fastnav_warnings)
+
+# The board tests' images (board_tests/): each drives one backend on the emulated board.
+set(_board_tests uart_burst clock watchdog fault)
+foreach(_test IN LISTS _board_tests)
+  fastnav_cortex_m_image(cortex_m_board_${_test} board_tests/${_test}.cpp)
+  target_link_libraries(cortex_m_board_${_test} PRIVATE fastnav_cortex_m_board)
+endforeach()
 find_program(FASTNAV_ARM_SIZE arm-none-eabi-size REQUIRED)
 add_custom_command(TARGET fastnav-cortex-m POST_BUILD
   COMMAND ${FASTNAV_ARM_SIZE} $<TARGET_FILE:fastnav-cortex-m>
@@ -56,6 +71,22 @@ if(FASTNAV_QEMU_SYSTEM_ARM)
   add_test(NAME "cortex_m: the image's exit status comes back through semihosting"
     COMMAND sh -c "\"$0\" \"$@\"; test $? -eq 7" ${_qemu} $<TARGET_FILE:cortex_m_probe_exit_status>)
   set_tests_properties("cortex_m: the image's exit status comes back through semihosting" PROPERTIES TIMEOUT 60)
+
+  # The board tests: each image on mps2-an386 under run_board_test.py, which wires its UART0
+  # and checks what it says there and through semihosting, under a hard time-out.
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  set(_board_test_names
+    uart_burst "no byte lost while the image is busy, a burst past the receive ring counted as overflow, read times out on time"
+    clock "the SysTick clock never goes back, also with interrupts masked, and keeps the host's time"
+    watchdog "a hung main loop is reset by the watchdog, which first writes the Pioneer STOP to the robot UART"
+    fault "a HardFault writes the Pioneer STOP, resets the board, and the next boot reads why")
+  while(_board_test_names)
+    list(POP_FRONT _board_test_names _test _what)
+    set(_name "cortex_m board: ${_what}")
+    add_test(NAME ${_name} COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/board_tests/run_board_test.py
+      --qemu ${FASTNAV_QEMU_SYSTEM_ARM} --image $<TARGET_FILE:cortex_m_board_${_test}> --timeout 60 ${_test})
+    set_tests_properties(${_name} PROPERTIES TIMEOUT 90)
+  endwhile()
 else()
   message(WARNING "qemu-system-arm not found: the image is built but not run (scripts/deps --cross installs it)")
 endif()

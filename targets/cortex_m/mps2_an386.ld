@@ -2,16 +2,22 @@
  * mps2-an386 machine emulates it: code in ZBT SSRAM1 from 0x00000000 (the reset vector table
  * first), data in ZBT SSRAM2/3 from 0x20000000.
  *
- * RAM is given as the budget, not as the board's 4 MiB: data + bss + stack must fit 64 KiB or
- * the link fails ("region `RAM' overflowed"), so the budget is checked on every build.
+ * RAM is given as the budget, not as the board's 4 MiB: data + bss + stack must fit 64 KiB
+ * (less the 64 bytes of the fault record below) or the link fails ("region `RAM' overflowed"), so the budget is checked on every build.
  * No heap: there is no heap section and no _sbrk, and the image links no C library, so a
  * call to malloc or operator new anywhere fails the link (targets/cortex_m/CMakeLists.txt
  * tests both). */
 MEMORY
 {
   FLASH (rx)  : ORIGIN = 0x00000000, LENGTH = 4M
-  RAM   (rwx) : ORIGIN = 0x20000000, LENGTH = 64K
+  RAM   (rwx) : ORIGIN = 0x20000000, LENGTH = 64K - 64
 }
+
+/* The last 64 bytes of the budget: hal/mcu's fault record, which a reset must leave alone for
+ * the next boot to read (src/cortex_m/fault.cpp, kPersistentBytes). A symbol in no section,
+ * so in no loadable segment: QEMU's loader zero-fills a segment's memory on every reset, and
+ * the startup clears only .bss. */
+fastnav_persistent_record = ORIGIN(RAM) + LENGTH(RAM);
 
 STACK_SIZE = 4K;  /* targets/cortex_m/scenario/image_sizes.hpp: kImageStackBytes */
 

@@ -1,7 +1,9 @@
 // The C runtime the image needs, since it links no C library (-nostdlib): the four functions
 // GCC requires of a freestanding environment (it may emit calls to them for copies and
-// zero-fills) and newlib libm's errno location. No allocator: malloc, free, _sbrk and
-// operator new exist nowhere in the image, so any use of them fails the link.
+// zero-fills) and strlen, newlib libm's errno location, a static destructor registration that
+// registers nothing, and the two names vtables refer to (operator
+// delete, __cxa_pure_virtual), which trap. No allocator: malloc, free, _sbrk and operator new
+// exist nowhere in the image, so any use of them fails the link.
 // Compiled with -fno-tree-loop-distribute-patterns, so the loops below are not turned back
 // into calls to themselves.
 #include <cstddef>
@@ -41,10 +43,33 @@ int memcmp(const void* a, const void* b, std::size_t n) {
   return 0;
 }
 
+// GCC turns a counting loop over a string into a call to strlen.
+std::size_t strlen(const char* s) {
+  std::size_t n = 0;
+  while (s[n] != '\0') ++n;
+  return n;
+}
+
+// Objects with static storage and a destructor (a HAL backend's virtual one) register it at
+// construction. The image never ends in a way that runs them (main's return ends the run
+// through semihosting; a board resets), so nothing is registered and nothing is run.
+void* __dso_handle = nullptr;
+int __aeabi_atexit(void*, void (*)(void*), void*) { return 0; }
+
 // newlib's libm reports domain errors (sqrt of a negative number, fmod by zero) in errno.
 int* __errno() {
   static int error_number = 0;
   return &error_number;
 }
 
+void __cxa_pure_virtual() { __builtin_trap(); }
+
 }  // extern "C"
+
+// A class with a virtual destructor (every HAL interface) has a deleting destructor in its
+// vtable, which names operator delete, and an abstract class's vtable names
+// __cxa_pure_virtual (above). Nothing can call either: there is no operator new to pair with
+// a delete, and no object is used half built. They exist so such vtables link, and trap (a
+// fault the board reports) if the impossible happens. operator new stays absent.
+void operator delete(void*) noexcept { __builtin_trap(); }
+void operator delete(void*, std::size_t) noexcept { __builtin_trap(); }

@@ -4,6 +4,8 @@ namespace fastnav::cortex_m {
 namespace {
 
 constexpr std::uint32_t kSysWrite0 = 0x04;
+constexpr std::uint32_t kSysElapsed = 0x30;
+constexpr std::uint32_t kSysTickFreq = 0x31;
 constexpr std::uint32_t kSysExitExtended = 0x20;
 constexpr std::uint32_t kAdpStoppedApplicationExit = 0x20026;
 
@@ -23,6 +25,16 @@ std::uint32_t semihost(std::uint32_t operation, const void* argument) noexcept {
 }  // namespace
 
 void semihost_write(const char* text) noexcept { (void)semihost(kSysWrite0, text); }
+
+bool semihost_elapsed(std::uint64_t& ticks, std::uint32_t& ticks_per_second) noexcept {
+  std::uint32_t block[2] = {0, 0};  // low word first
+  if (semihost(kSysElapsed, block) != 0) return false;
+  const std::uint32_t frequency = semihost(kSysTickFreq, nullptr);
+  if (frequency == 0 || frequency == 0xFFFFFFFFU) return false;
+  ticks = (static_cast<std::uint64_t>(block[1]) << 32) | block[0];
+  ticks_per_second = frequency;
+  return true;
+}
 
 void semihost_exit(std::uint32_t status) noexcept {
   const std::uint32_t block[2] = {kAdpStoppedApplicationExit, status};

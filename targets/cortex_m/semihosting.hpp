@@ -7,6 +7,10 @@ namespace fastnav::cortex_m {
 
 /// SYS_WRITE0: prints a NUL-terminated string on the host's console.
 void semihost_write(const char* text) noexcept;
+/// SYS_ELAPSED and SYS_TICKFREQ: the host's monotonic time since the run began, in ticks of
+/// `ticks_per_second` (QEMU: nanoseconds of its host clock). False if the debugger lacks them.
+/// (SYS_CLOCK is no reference: QEMU answers it with its own process CPU time.)
+bool semihost_elapsed(std::uint64_t& ticks, std::uint32_t& ticks_per_second) noexcept;
 /// SYS_EXIT_EXTENDED with ADP_Stopped_ApplicationExit: ends the run; QEMU exits with `status`.
 [[noreturn]] void semihost_exit(std::uint32_t status) noexcept;
 

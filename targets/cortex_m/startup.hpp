@@ -1,9 +1,17 @@
 #pragma once
-// What the startup code (startup.cpp) offers the image's main.
+// What the startup code (startup.cpp) offers the image's main, and what it calls.
 #include <cstdint>
+
+#include "fastnav/mcu/cortex_m/fault.hpp"
 
 /// The image's entry after reset; its return value is the semihosting exit status.
 int fastnav_main() noexcept;
+
+/// Every fault, NMI and unexpected interrupt ends here, with the frame the core stacked. The
+/// startup's weak default records it, reports it through semihosting and exits 3; a board
+/// defines its own (board/board.cpp: last words, then reset). Must not return.
+extern "C" [[noreturn]] void fastnav_on_fault(fastnav::mcu::cortex_m::FaultKind kind,
+                                             const fastnav::mcu::cortex_m::ExceptionFrame* frame) noexcept;
 
 namespace fastnav::cortex_m {
 

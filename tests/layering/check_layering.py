@@ -47,6 +47,7 @@ LAYERS: dict[str, tuple[str, ...]] = {
     "pioneer client": ("hal/pioneer/",),
     "posix backend": ("hal/posix/",),
     "bridge backend": ("hal/bridge/",),
+    "mcu backend": ("hal/mcu/",),
     "sim model": ("host_sim/model/",),
     "sim backend": ("host_sim/backend/",),
     "controller": ("app/navigator/",),
@@ -67,6 +68,8 @@ RULES: dict[str, tuple[tuple[str, ...] | str, str]] = {
     "bridge backend": (("core", "hal interfaces", "pioneer codec"),
                        "a backend; it carries the Pioneer link, and its SipWatcher reads the SIPs in it "
                        "with the Pioneer codec (never the client)"),
+    "mcu backend": (("core", "hal interfaces"),
+                    "a backend: the microcontroller's clock, UART, watchdog and faults over the interfaces and core"),
     "sim model": (("core",), "the simulation model (world, kinematics, sonar casting) is core only"),
     "sim backend": (("core", "hal interfaces", "pioneer codec", "sim model"),
                     "the simulator's HAL side: the interfaces, the Pioneer codec (it speaks the robot's side), "

@@ -1,0 +1,195 @@
+#!/usr/bin/env python3
+"""Runs one board test image on qemu-system-arm -M mps2-an386 and checks it.
+
+Usage: run_board_test.py --qemu QEMU --image ELF [--timeout S] TEST
+
+TEST is one of:
+  uart_burst  UART0 on a Unix socket: answers each "send N" line with N bytes while the image
+              is not reading, checks that the echo is what was sent (all of it, or the first
+              bytes the ring kept), then that the image exits 0 ("done").
+  clock       the image checks itself; exit status 0.
+  watchdog    UART0 to a file: boot 1 hangs, the watchdog's warning writes the Pioneer STOP,
+              the watchdog resets the board, boot 2 reads why; checks the lines, the STOP bytes
+              and the time from the hang to boot 2.
+  fault       UART0 to a file: a HardFault writes the STOP and resets; boot 2 exits 0.
+
+Every step runs under the hard time-out; a failure prints what failed and the image's output,
+and exits 1.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import socket
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+
+PIONEER_STOP = bytes([0xFA, 0xFB, 0x03, 0x1D, 0x00, 0x1D])
+WATCHDOG_TIMEOUT_S = 0.2  # board_tests/watchdog.cpp kTimeoutUs
+
+
+class Failure(Exception):
+    pass
+
+
+class Qemu:
+    """qemu-system-arm with the image; collects semihosting output lines with host timestamps."""
+
+    def __init__(self, qemu: str, image: str, serial: str):
+        command = [qemu, "-M", "mps2-an386", "-nographic", "-monitor", "none", "-semihosting",
+                   "-serial", serial, "-kernel", image]
+        self.process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+        self.lines: list[tuple[float, str]] = []
+        self._reader = threading.Thread(target=self._read, daemon=True)
+        self._reader.start()
+
+    def _read(self) -> None:
+        assert self.process.stdout is not None
+        for raw in self.process.stdout:
+            self.lines.append((time.monotonic(), raw.decode(errors="replace").rstrip("\n")))
+
+    def wait(self, deadline: float) -> int:
+        try:
+            rc = self.process.wait(timeout=max(0.1, deadline - time.monotonic()))
+        except subprocess.TimeoutExpired:
+            self.stop()
+            raise Failure("the image did not end within the time-out")
+        self._reader.join(timeout=5)
+        return rc
+
+    def stop(self) -> None:
+        if self.process.poll() is None:
+            self.process.kill()
+            self.process.wait()
+
+    def output(self) -> str:
+        return "\n".join(text for _, text in self.lines)
+
+    def line_time(self, fragment: str) -> float | None:
+        return next((t for t, text in self.lines if fragment in text), None)
+
+
+def burst_pattern(n: int) -> bytes:
+    # Bytes >= 0x80, so an echo is told apart from the image's ASCII requests.
+    return bytes(0x80 | ((i * 7 + 3) & 0x7F) for i in range(n))
+
+
+def uart_burst(args: argparse.Namespace, deadline: float) -> Qemu:
+    folder = tempfile.mkdtemp(prefix="fastnav-board-")
+    path = os.path.join(folder, "uart0.sock")
+    qemu = Qemu(args.qemu, args.image, f"unix:{path},server=on,wait=on")
+    link = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+    while True:
+        try:
+            link.connect(path)
+            break
+        except (FileNotFoundError, ConnectionRefusedError):
+            if time.monotonic() > deadline or qemu.process.poll() is not None:
+                raise Failure(f"UART0: QEMU never listened on {path}")
+            time.sleep(0.05)
+    pending = bytearray()
+
+    def receive() -> None:
+        link.settimeout(max(0.1, deadline - time.monotonic()))
+        try:
+            chunk = link.recv(4096)
+        except socket.timeout:
+            raise Failure("UART0: nothing more from the image within the time-out")
+        if not chunk:
+            raise Failure("UART0: the image's side closed")
+        pending.extend(chunk)
+
+    def next_line() -> str:
+        while b"\n" not in pending:
+            receive()
+        end = pending.index(b"\n")
+        line = bytes(pending[:end]).decode(errors="replace")
+        del pending[:end + 1]
+        return line
+
+    bursts = 0
+    while True:
+        line = next_line()
+        if line == "done":
+            break
+        if not line.startswith("send "):
+            raise Failure(f"UART0: expected 'send N' or 'done', got {line!r}")
+        sent = burst_pattern(int(line.split()[1]))
+        link.sendall(sent)
+        while not pending or pending[0] >= 0x80 and not any(b < 0x80 for b in pending):
+            receive()  # the echo ends where the image's next request begins
+        end = next(i for i, b in enumerate(pending) if b < 0x80)
+        echo = bytes(pending[:end])
+        del pending[:end]
+        bursts += 1
+        if not echo or sent[:len(echo)] != echo:
+            first_bad = next((i for i, (a, b) in enumerate(zip(sent, echo)) if a != b), len(echo))
+            raise Failure(f"UART0 burst {bursts}: the echo ({len(echo)} bytes) is not what was sent "
+                          f"({len(sent)} bytes), first difference at byte {first_bad}")
+        if bursts == 1 and echo != sent:
+            raise Failure(f"UART0 burst 1: {len(sent)} bytes sent, {len(echo)} echoed: bytes were lost")
+        print(f"UART0 burst {bursts}: {len(sent)} bytes sent, the first {len(echo)} echoed intact")
+    link.close()
+    return qemu
+
+
+def reset_test(args: argparse.Namespace, deadline: float) -> tuple[Qemu, str]:
+    folder = tempfile.mkdtemp(prefix="fastnav-board-")
+    path = os.path.join(folder, "uart0.bin")
+    return Qemu(args.qemu, args.image, f"file:{path}"), path
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--qemu", required=True)
+    parser.add_argument("--image", required=True)
+    parser.add_argument("--timeout", type=float, default=60.0)
+    parser.add_argument("test", choices=["uart_burst", "clock", "watchdog", "fault"])
+    args = parser.parse_args()
+    deadline = time.monotonic() + args.timeout
+    qemu: Qemu | None = None
+    try:
+        uart0_file = None
+        if args.test == "uart_burst":
+            qemu = uart_burst(args, deadline)
+        elif args.test == "clock":
+            qemu = Qemu(args.qemu, args.image, "none")
+        else:
+            qemu, uart0_file = reset_test(args, deadline)
+        rc = qemu.wait(deadline)
+        print(qemu.output())
+        if rc != 0:
+            raise Failure(f"the image exited {rc} (0: its own checks held)")
+        if uart0_file is not None:
+            with open(uart0_file, "rb") as f:
+                uart0 = f.read()
+            if PIONEER_STOP not in uart0:
+                raise Failure(f"UART0: no Pioneer STOP ({PIONEER_STOP.hex(' ')}) among {uart0.hex(' ')!r}")
+            print(f"UART0: the Pioneer STOP was written ({uart0.hex(' ')})")
+        if args.test == "watchdog":
+            hung, rebooted = qemu.line_time("hanging now"), qemu.line_time("watchdog: boot 2")
+            if hung is None or rebooted is None:
+                raise Failure("the image did not hang and boot again")
+            if "previous fault watchdog_warning" not in qemu.output():
+                raise Failure("boot 2 did not read a watchdog reset")
+            waited = rebooted - hung
+            # From the last kick to the reset is the time-out; output and boot add a little.
+            if not WATCHDOG_TIMEOUT_S * 0.5 <= waited <= WATCHDOG_TIMEOUT_S + 2.0:
+                raise Failure(f"boot 2 came {waited:.3f} s after the hang (time-out {WATCHDOG_TIMEOUT_S} s)")
+            print(f"watchdog: the board reset {waited:.3f} s after the main loop hung (time-out {WATCHDOG_TIMEOUT_S} s)")
+    except Failure as failure:
+        if qemu is not None:
+            qemu.stop()
+            print(qemu.output())
+        print(f"board test {args.test}: FAILED: {failure}")
+        return 1
+    print(f"board test {args.test}: PASS")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
