@@ -20,6 +20,7 @@ inline constexpr std::uint32_t kUart0RxIrq = 0, kUart0TxIrq = 1, kUart1RxIrq = 2
 
 /// CMSDK APB timers 0 and 1 (interrupts 8 and 9); timer 0 is the board's wake-up tick.
 inline constexpr std::uintptr_t kTimer0Base = 0x40000000U;
+inline constexpr std::uintptr_t kTimer1Base = 0x40001000U;
 inline constexpr std::uint32_t kTimer0Irq = 8;
 
 /// CMSDK APB watchdog; its interrupt is wired to the NMI, its reset to a system reset.

@@ -3,11 +3,15 @@
 // itself), and it runs at the rate of QEMU's clock: 2 s of it against
 // semihosting's SYS_ELAPSED (the host's monotonic clock). Not run under -icount: without it
 // QEMU's virtual clock, which SysTick counts, follows the host's.
+// Also: settings the backends cannot honour are refused as values and change nothing.
 // Exit 0: every check held.
 #include <cstdint>
 
 #include "board.hpp"
+#include "fastnav/mcu/cmsdk/timer.hpp"
+#include "fastnav/mcu/cmsdk/uart_port.hpp"
 #include "fastnav/mcu/cortex_m/interrupts.hpp"
+#include "mps2_an386_map.hpp"
 #include "semihosting.hpp"
 #include "startup.hpp"
 
@@ -91,6 +95,24 @@ int fastnav_main() noexcept {
   Line().text("clock: ").number(static_cast<std::uint32_t>(board_us)).text(" us of the board clock took ")
       .number(static_cast<std::uint32_t>(host_us)).text(" us of host time (+- 100000)").text(rate_ok ? "" : "  FAILED").emit();
   failures += rate_ok ? 0U : 1U;
+
+  // Refusals: a core clock of no whole MHz, a baud the divisor cannot reach, a period of zero
+  // (on a spare SysTick object, the unused UART2 and timer 1), and the board clock unharmed.
+  namespace map = mps2_an386;
+  mcu::cortex_m::SysTickClock spare_clock;
+  mcu::cmsdk::UartPort spare_uart(map::kUart2Base);
+  mcu::cmsdk::PeriodicTimer spare_timer(map::kTimer1Base);
+  const hal::Micros before_refusals = clock.now_us();
+  const bool refused = spare_clock.start(1'500'000) == mcu::cortex_m::ClockStart::bad_frequency &&
+                       spare_clock.start(0) == mcu::cortex_m::ClockStart::bad_frequency &&
+                       spare_uart.start(map::kSysclkHz, 2'000'000, false, false) == mcu::cmsdk::UartStart::bad_baud &&
+                       spare_uart.start(map::kSysclkHz, 0, false, false) == mcu::cmsdk::UartStart::bad_baud &&
+                       spare_timer.start(map::kSysclkHz, 0) == mcu::cmsdk::TimerStart::bad_period &&
+                       spare_timer.start(map::kSysclkHz, -5) == mcu::cmsdk::TimerStart::bad_period;
+  const bool unharmed = clock.now_us() >= before_refusals && b.clock().period_us() == period;
+  Line().text("clock: bad settings ").text(refused ? "refused" : "ACCEPTED").text(", the board clock ")
+      .text(unharmed ? "unharmed" : "DISTURBED").text(refused && unharmed ? "" : "  FAILED").emit();
+  failures += refused && unharmed ? 0U : 1U;
 
   Line().text("clock: ").text(failures == 0 ? "PASS" : "FAIL").emit();
   return failures == 0 ? 0 : 1;

@@ -65,10 +65,10 @@ TEST_CASE("scenario: it senses the unknown boxes, replans round them and arrives
 }
 
 TEST_CASE("scenario: the image's objects fit its RAM budget", "[scenario]") {
-  // The image links these objects; its linker script gives data + bss + stack 64 KiB and fails
-  // the link beyond. Here: the same objects' sizes, on this machine's ABI.
+  // The image links these objects; its linker script gives data + bss + stack 64 KiB less the
+  // fault record and fails the link beyond. Here: the same objects' sizes, on this machine's ABI.
   const std::size_t bytes = sizeof(ImagePlanner) + sizeof(ImageCostmap) + sizeof(occupancy) + sizeof(ImagePath) +
                             2 * sizeof(ImageChangeList);
   INFO("scenario objects: " << bytes << " bytes");
-  CHECK(bytes + kImageStackBytes <= kImageRamBytes);
+  CHECK(bytes + kImageStackBytes + kImageFaultRecordBytes <= kImageRamBytes);
 }
