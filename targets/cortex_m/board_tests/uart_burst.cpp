@@ -1,6 +1,6 @@
 // Board test: the robot UART's interrupt-driven receive. The image asks the driver
-// (run_board_test.py uart_burst) for a burst while it does not read, waits until the line is
-// quiet, then reads and echoes what the ring kept. First a burst below the ring's capacity
+// (run_board_test.py uart_burst) for a burst and does not read while it arrives (and a while
+// after), then reads and echoes what the ring kept. First a burst below the ring's capacity
 // (all of it must arrive), then one past it (the ring keeps the first kRxCapacity bytes and
 // counts the rest as overflows, without crashing). Then read()'s time-out on a quiet line.
 // Exit 0: every check held; the driver checks the echoed bytes.
@@ -20,7 +20,7 @@ constexpr std::uint32_t kBaud = 115200;
 constexpr std::size_t kSmallBurst = 300;  // well over the UART's one-byte holding register
 constexpr std::size_t kLargeBurst = RobotUart::kRxCapacity + 188;
 static_assert(kSmallBurst == 300 && kLargeBurst == 700, "the requests in fastnav_main name these sizes");
-constexpr hal::Micros kQuietUs = 300 * hal::kMicrosPerMilli;
+constexpr hal::Micros kQuietUs = 200 * hal::kMicrosPerMilli;
 constexpr hal::Micros kMaxWaitUs = 10 * hal::kMicrosPerSecond;
 constexpr hal::Micros kReadTimeoutUs = 50 * hal::kMicrosPerMilli;
 // A wait wakes on the board's 1 ms tick; a loaded host may run QEMU's timers late by more.
@@ -34,16 +34,15 @@ void say(RobotUart& uart, const char* text) {
   (void)uart.write({reinterpret_cast<const std::uint8_t*>(text), n}, hal::kMicrosPerSecond);
 }
 
-// Busy without reading, until nothing new arrived for kQuietUs (the interrupt keeps filling).
-void wait_until_quiet(RobotUart& uart, const hal::Clock& clock) {
+// Busy without reading, while the interrupt keeps taking bytes: until `expected` more have
+// arrived, then kQuietUs longer (so a byte too many would be seen), or kMaxWaitUs in all.
+void busy_until_received(RobotUart& uart, const hal::Clock& clock, std::uint32_t expected) {
   const hal::Micros start = clock.now_us();
-  std::uint32_t last = uart.counters().received;
-  hal::Micros last_change = start;
-  while (clock.now_us() - last_change < kQuietUs && clock.now_us() - start < kMaxWaitUs) {
-    if (const std::uint32_t now = uart.counters().received; now != last) {
-      last = now;
-      last_change = clock.now_us();
-    }
+  const std::uint32_t first = uart.counters().received;
+  while (uart.counters().received - first < expected && clock.now_us() - start < kMaxWaitUs) {
+  }
+  const hal::Micros all_in = clock.now_us();
+  while (clock.now_us() - all_in < kQuietUs) {
   }
 }
 
@@ -52,7 +51,7 @@ std::uint32_t burst(RobotUart& uart, const hal::Clock& clock, const char* reques
                     std::size_t expect_kept) {
   const mcu::cmsdk::UartCounters before = uart.counters();
   say(uart, request);
-  wait_until_quiet(uart, clock);
+  busy_until_received(uart, clock, static_cast<std::uint32_t>(sent));
   std::size_t kept = 0;
   for (;;) {
     const hal::IoResult r = uart.read(std::span(received).subspan(kept), 0);
