@@ -60,17 +60,13 @@ void fastnav_isr_uart0_tx() noexcept { board().on_robot_tx(); }
 void fastnav_isr_uart1_rx() noexcept { board().on_host_rx(); }
 void fastnav_isr_uart1_tx() noexcept { board().on_host_tx(); }
 
-// On this board the NMI is the watchdog's warning: the main loop stopped kicking. Record it,
-// stop the robot, and let the watchdog's second expiry reset the board (a wedged handler
-// cannot prevent that). Any other fault resets at once.
+// On this board the NMI is the watchdog's warning: the main loop stopped kicking it. Like any
+// fault: record it, stop the robot, reset. Should the last words wedge, the watchdog's second
+// expiry resets the board anyway.
 void fastnav_on_fault(fastnav::mcu::cortex_m::FaultKind kind, const fastnav::mcu::cortex_m::ExceptionFrame* frame) noexcept {
   namespace cm = fastnav::mcu::cortex_m;
-  const bool watchdog = kind == cm::FaultKind::nmi;
-  (void)cm::record_fault(watchdog ? cm::FaultKind::watchdog_warning : kind, frame);
+  (void)cm::record_fault(kind == cm::FaultKind::nmi ? cm::FaultKind::watchdog_warning : kind, frame);
   cm::say_last_words();
-  if (watchdog) {
-    for (;;) asm volatile("nop");
-  }
   cm::system_reset();
 }
 }

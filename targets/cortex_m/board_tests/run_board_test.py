@@ -8,9 +8,9 @@ TEST is one of:
               is not reading, checks that the echo is what was sent (all of it, or the first
               bytes the ring kept), then that the image exits 0 ("done").
   clock       the image checks itself; exit status 0.
-  watchdog    UART0 to a file: boot 1 hangs, the watchdog's warning writes the Pioneer STOP,
-              the watchdog resets the board, boot 2 reads why; checks the lines, the STOP bytes
-              and the time from the hang to boot 2.
+  watchdog    UART0 to a file: boot 1 hangs, the watchdog's warning writes the Pioneer STOP
+              and resets; boot 2 hangs with last words that wedge, the watchdog itself resets;
+              boot 3 exits 0. Checks the lines, the STOP bytes and each hang-to-reset time.
   fault       UART0 to a file: a HardFault writes the STOP and resets; boot 2 exits 0.
 
 Every step runs under the hard time-out; a failure prints what failed and the image's output,
@@ -29,7 +29,7 @@ import threading
 import time
 
 PIONEER_STOP = bytes([0xFA, 0xFB, 0x03, 0x1D, 0x00, 0x1D])
-WATCHDOG_TIMEOUT_S = 0.2  # board_tests/watchdog.cpp kTimeoutUs
+WATCHDOG_TIMEOUT_S = 0.2  # watchdog.cpp kTimeoutUs
 
 
 class Failure(Exception):
@@ -137,6 +137,24 @@ def uart_burst(args: argparse.Namespace, deadline: float) -> Qemu:
     return qemu
 
 
+def check_watchdog_resets(qemu: Qemu, uart0: bytes) -> None:
+    """Boot 1's reset comes from the warning's handler, one time-out after the hang; boot 2's
+    from the watchdog itself (its handler wedges), two time-outs after."""
+    if uart0.count(PIONEER_STOP) < 2:
+        raise Failure(f"UART0: {uart0.count(PIONEER_STOP)} Pioneer STOPs, expected one per watchdog reset (2)")
+    for boot, (low, high) in ((1, (0.5, 1.0 + 2.0)), (2, (1.5, 2.0 + 2.0))):
+        hung = qemu.line_time(f"watchdog: boot {boot} kicked")
+        rebooted = qemu.line_time(f"watchdog: boot {boot + 1}, previous fault watchdog_warning")
+        if hung is None or rebooted is None:
+            raise Failure(f"boot {boot} did not hang and boot {boot + 1} did not read a watchdog reset")
+        waited = rebooted - hung
+        if not low * WATCHDOG_TIMEOUT_S <= waited <= high * WATCHDOG_TIMEOUT_S:
+            raise Failure(f"boot {boot + 1} came {waited:.3f} s after boot {boot} hung, expected "
+                          f"{low * WATCHDOG_TIMEOUT_S:.2f}..{high * WATCHDOG_TIMEOUT_S:.2f} s")
+        print(f"watchdog: boot {boot} hung; reset {waited:.3f} s later "
+              f"({'by the warning handler' if boot == 1 else 'by the watchdog itself, its handler wedged'})")
+
+
 def reset_test(args: argparse.Namespace, deadline: float) -> tuple[Qemu, str]:
     folder = tempfile.mkdtemp(prefix="fastnav-board-")
     path = os.path.join(folder, "uart0.bin")
@@ -171,16 +189,7 @@ def main() -> int:
                 raise Failure(f"UART0: no Pioneer STOP ({PIONEER_STOP.hex(' ')}) among {uart0.hex(' ')!r}")
             print(f"UART0: the Pioneer STOP was written ({uart0.hex(' ')})")
         if args.test == "watchdog":
-            hung, rebooted = qemu.line_time("hanging now"), qemu.line_time("watchdog: boot 2")
-            if hung is None or rebooted is None:
-                raise Failure("the image did not hang and boot again")
-            if "previous fault watchdog_warning" not in qemu.output():
-                raise Failure("boot 2 did not read a watchdog reset")
-            waited = rebooted - hung
-            # From the last kick to the reset is the time-out; output and boot add a little.
-            if not WATCHDOG_TIMEOUT_S * 0.5 <= waited <= WATCHDOG_TIMEOUT_S + 2.0:
-                raise Failure(f"boot 2 came {waited:.3f} s after the hang (time-out {WATCHDOG_TIMEOUT_S} s)")
-            print(f"watchdog: the board reset {waited:.3f} s after the main loop hung (time-out {WATCHDOG_TIMEOUT_S} s)")
+            check_watchdog_resets(qemu, uart0)
     except Failure as failure:
         if qemu is not None:
             qemu.stop()

@@ -20,12 +20,11 @@ constexpr hal::Micros kMaxTimeoutUs = hal::Micros{1} << 32;
 WatchdogStart Watchdog::start(hal::Micros timeout_us) noexcept {
   if (timeout_us <= 0 || timeout_us > kMaxTimeoutUs) return WatchdogStart::bad_timeout;
   const std::uint64_t ticks = static_cast<std::uint64_t>(timeout_us) * clock_hz_ / static_cast<std::uint64_t>(hal::kMicrosPerSecond);
-  const std::uint64_t half = ticks / 2;
-  if (half == 0 || half > kMaxLoad) return WatchdogStart::bad_timeout;
+  if (ticks == 0 || ticks > kMaxLoad) return WatchdogStart::bad_timeout;
   auto& r = *reinterpret_cast<Registers*>(base_);
   auto& lock = *reinterpret_cast<volatile std::uint32_t*>(base_ + kLockOffset);
   lock = kUnlockKey;
-  r.load = static_cast<std::uint32_t>(half);
+  r.load = static_cast<std::uint32_t>(ticks);
   r.intclr = 1;
   r.control = kControlInterrupt | kControlReset;  // the interrupt bit also starts the count
   lock = kLockAny;

@@ -41,6 +41,7 @@ ClockStart SysTickClock::start(std::uint32_t core_clock_hz) noexcept {
 }
 
 hal::Micros SysTickClock::now_us() const noexcept {
+  if (cycles_per_us_ == 0) return 0;  // not started: SysTick is not ours to read yet
   std::uint64_t periods = 0;
   std::uint32_t counter = 0;
   {

@@ -30,7 +30,7 @@ class SysTickClock final : public hal::Clock {
   /// MHz; otherwise returns bad_frequency and leaves SysTick as it was. O(1), allocates nothing.
   ClockStart start(std::uint32_t core_clock_hz) noexcept;
 
-  /// Microseconds since start(): never decreases, provided the SysTick interrupt is never held
+  /// Microseconds since start() (0 before it): never decreases, provided the SysTick interrupt is never held
   /// off for a whole period. O(1), allocates nothing; callable from any interrupt handler.
   hal::Micros now_us() const noexcept override;
 
