@@ -43,6 +43,8 @@ void Board::set_robot_last_words(std::span<const std::uint8_t> bytes) noexcept {
 }
 
 void Board::write_robot_last_words() noexcept {
+  // Finish what was queued first: a command cut off mid-packet would swallow the STOP's bytes.
+  (void)robot_uart_.flush_polled(kLastWordsSpinsPerByte);
   (void)robot_uart_.port().write_polled(robot_last_words_, kLastWordsSpinsPerByte);
 }
 

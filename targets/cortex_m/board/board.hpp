@@ -47,7 +47,8 @@ class Board {
   mcu::cmsdk::Watchdog& watchdog() noexcept { return watchdog_; }
 
   /// The bytes a fault or a watchdog warning writes to the robot's UART by polling before the
-  /// board resets (a prepared Pioneer STOP). They must outlive the board. O(1).
+  /// board resets (a prepared Pioneer STOP), after the bytes still queued for it. They must
+  /// outlive the board. O(1).
   void set_robot_last_words(std::span<const std::uint8_t> bytes) noexcept;
 
   // The vectors' bodies (board.cpp).

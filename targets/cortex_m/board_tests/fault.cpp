@@ -1,11 +1,14 @@
-// Board test: a HardFault records itself for the next boot, writes the Pioneer STOP to the
-// robot UART by polling, and resets the board (SYSRESETREQ). Boot 1 executes an undefined
-// instruction (a UsageFault, escalated to HardFault: the fault handlers are not enabled);
-// boot 2 exits 0 if it reads a hard_fault with CFSR.UNDEFINSTR and the faulting PC.
+// Board test: a HardFault records itself for the next boot, finishes what was queued for the
+// robot UART, writes the Pioneer STOP after it by polling, and resets the board (SYSRESETREQ).
+// Boot 1 queues a line with interrupts masked (so it is still in the transmit ring) and
+// executes an undefined instruction (a UsageFault, escalated to HardFault: the fault handlers
+// are not enabled); boot 2 exits 0 if it reads a hard_fault with CFSR.UNDEFINSTR and the
+// faulting PC. The driver checks UART0 holds exactly the line, then the STOP.
 #include <cstdint>
 
 #include "board.hpp"
 #include "fastnav/mcu/cortex_m/fault.hpp"
+#include "fastnav/mcu/cortex_m/interrupts.hpp"
 #include "pioneer_stop.hpp"
 #include "semihosting.hpp"
 #include "startup.hpp"
@@ -16,6 +19,7 @@ using namespace fastnav;
 using namespace fastnav::cortex_m;
 namespace cm = fastnav::mcu::cortex_m;
 
+constexpr char kQueuedLine[] = "queued before the fault: the handler sends all of this, then the STOP\n";
 constexpr std::uint32_t kCfsrUndefinedInstruction = 1U << 16;  // ARM DDI 0403 B3.2.15, UFSR bit 0
 
 extern "C" [[gnu::noinline]] void fastnav_test_undefined_instruction() { asm volatile("udf #0"); }
@@ -42,8 +46,13 @@ int fastnav_main() noexcept {
     return ok ? 0 : 1;
   }
   if (boot.boots != 1) return 1;
-  Line().text("fault: executing an undefined instruction").emit();
-  fastnav_test_undefined_instruction();
+  Line().text("fault: queueing a line for UART0, then executing an undefined instruction").emit();
+  {
+    const cm::InterruptLock lock;  // the transmit interrupt cannot drain the ring before the fault
+    const std::span<const std::uint8_t> line{reinterpret_cast<const std::uint8_t*>(kQueuedLine), sizeof(kQueuedLine) - 1};
+    if (b.robot_uart().write(line, 0).bytes != line.size()) return 1;
+    fastnav_test_undefined_instruction();
+  }
   Line().text("fault: the undefined instruction returned  FAILED").emit();
   return 1;
 }

@@ -11,7 +11,8 @@ TEST is one of:
   watchdog    UART0 to a file: boot 1 hangs, the watchdog's warning writes the Pioneer STOP
               and resets; boot 2 hangs with last words that wedge, the watchdog itself resets;
               boot 3 exits 0. Checks the lines, the STOP bytes and each hang-to-reset time.
-  fault       UART0 to a file: a HardFault writes the STOP and resets; boot 2 exits 0.
+  fault       UART0 to a file: a HardFault sends what was queued, then the STOP, and resets;
+              boot 2 exits 0. Checks UART0 holds exactly the queued line and the STOP.
 
 Every step runs under the hard time-out; a failure prints what failed and the image's output,
 and exits 1.
@@ -190,6 +191,12 @@ def main() -> int:
             print(f"UART0: the Pioneer STOP was written ({uart0.hex(' ')})")
         if args.test == "watchdog":
             check_watchdog_resets(qemu, uart0)
+        if args.test == "fault":
+            # The line boot 1 queued, whole, then the STOP: the handler finished the queue first.
+            line_end = uart0.find(b"\n") + 1
+            if not uart0.startswith(b"queued before the fault") or line_end == 0 or uart0[line_end:] != PIONEER_STOP:
+                raise Failure(f"UART0: expected the queued line, whole, then the STOP; got {uart0!r}")
+            print("UART0: the line queued before the fault, whole, then the STOP")
     except Failure as failure:
         if qemu is not None:
             qemu.stop()

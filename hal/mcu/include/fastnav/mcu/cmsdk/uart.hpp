@@ -97,6 +97,20 @@ class Uart final : public hal::ByteStream {
     }
   }
 
+  /// Fault context (no interrupt can run): sends what the transmit ring still holds by
+  /// polling, each byte waiting at most `spins_per_byte` status reads, so the last words that
+  /// follow start after the packet in flight instead of inside it. Returns the bytes sent.
+  /// O(ring size x spins).
+  std::size_t flush_polled(std::uint32_t spins_per_byte) noexcept {
+    std::size_t sent = 0;
+    std::uint8_t byte = 0;
+    while (tx_.pop(byte)) {
+      if (port_.write_polled({&byte, 1}, spins_per_byte) == 0) break;
+      ++sent;
+    }
+    return sent;
+  }
+
   /// Bytes waiting to be read. O(1).
   std::size_t available() const noexcept { return rx_.size(); }
   /// A snapshot of the counters. O(1).
