@@ -50,7 +50,7 @@ class Uart final : public hal::ByteStream {
   /// for the first. Never closed. O(buffer.size()).
   hal::IoResult read(std::span<std::uint8_t> buffer, hal::Micros timeout_us) noexcept override {
     if (buffer.empty()) return {hal::IoStatus::ok, 0, 0};
-    const hal::Micros deadline = clock_.now_us() + (timeout_us > 0 ? timeout_us : 0);
+    const hal::Micros deadline = deadline_after(timeout_us);
     for (;;) {
       if (const std::size_t n = rx_.pop(buffer); n > 0) return {hal::IoStatus::ok, n, 0};
       if (clock_.now_us() >= deadline) return {hal::IoStatus::timeout, 0, 0};
@@ -61,7 +61,7 @@ class Uart final : public hal::ByteStream {
   /// ByteStream::write: queues all of `data`, waiting at most `timeout_us` in all for room;
   /// a partial write reports timeout with the bytes queued. O(data.size()).
   hal::IoResult write(std::span<const std::uint8_t> data, hal::Micros timeout_us) noexcept override {
-    const hal::Micros deadline = clock_.now_us() + (timeout_us > 0 ? timeout_us : 0);
+    const hal::Micros deadline = deadline_after(timeout_us);
     std::size_t queued = 0;
     for (;;) {
       queued += tx_.push(data.subspan(queued));
@@ -122,6 +122,13 @@ class Uart final : public hal::ByteStream {
   const UartPort& port() const noexcept { return port_; }
 
  private:
+  // A negative time-out polls; a huge one is capped (2^62 us, 146,000 years) so the sum cannot overflow.
+  hal::Micros deadline_after(hal::Micros timeout_us) const noexcept {
+    constexpr hal::Micros kLongest = hal::Micros{1} << 62;
+    const hal::Micros wait = timeout_us <= 0 ? 0 : (timeout_us < kLongest ? timeout_us : kLongest);
+    return clock_.now_us() + wait;
+  }
+
   void idle() const noexcept {
     if (idle_ != nullptr) idle_();
   }
