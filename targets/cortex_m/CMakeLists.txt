@@ -76,7 +76,7 @@ if(FASTNAV_QEMU_SYSTEM_ARM)
   # and checks what it says there and through semihosting, under a hard time-out.
   find_package(Python3 REQUIRED COMPONENTS Interpreter)
   set(_board_test_names
-    uart_burst "no byte lost while the image is busy, a burst past the receive ring counted as overflow, read times out on time"
+    uart_burst "both UARTs: no byte lost while the image is busy, a burst past the receive ring counted as overflow, read times out on time"
     clock "the SysTick clock never goes back, also with interrupts masked, and keeps the host's time"
     watchdog "a hung main loop is reset by the watchdog, which first writes the Pioneer STOP to the robot UART, and a wedged warning handler too"
     fault "a HardFault writes the Pioneer STOP, resets the board, and the next boot reads why")

@@ -4,9 +4,9 @@
 Usage: run_board_test.py --qemu QEMU --image ELF [--timeout S] TEST
 
 TEST is one of:
-  uart_burst  UART0 on a Unix socket: answers each "send N" line with N bytes while the image
-              is not reading, checks that the echo is what was sent (all of it, or the first
-              bytes the ring kept), then that the image exits 0 ("done").
+  uart_burst  UART0 and UART1 on Unix sockets: on each, answers every "send N" line with N
+              bytes while the image is not reading, checks that the echo is what was sent (all
+              of it, or the first bytes the ring kept) until "done"; then the exit status 0.
   clock       the image checks itself; exit status 0.
   watchdog    UART0 to a file: boot 1 hangs, the watchdog's warning writes the Pioneer STOP
               and resets; boot 2 hangs with last words that wedge, the watchdog itself resets;
@@ -40,9 +40,11 @@ class Failure(Exception):
 class Qemu:
     """qemu-system-arm with the image; collects semihosting output lines with host timestamps."""
 
-    def __init__(self, qemu: str, image: str, serial: str):
-        command = [qemu, "-M", "mps2-an386", "-nographic", "-monitor", "none", "-semihosting",
-                   "-serial", serial, "-kernel", image]
+    def __init__(self, qemu: str, image: str, serials: list[str]):
+        command = [qemu, "-M", "mps2-an386", "-nographic", "-monitor", "none", "-semihosting"]
+        for serial in serials:  # UART0, UART1, ... in order
+            command += ["-serial", serial]
+        command += ["-kernel", image]
         self.process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
         self.lines: list[tuple[float, str]] = []
         self._reader = threading.Thread(target=self._read, daemon=True)
@@ -64,8 +66,13 @@ class Qemu:
 
     def stop(self) -> None:
         if self.process.poll() is None:
-            self.process.kill()
-            self.process.wait()
+            self.process.terminate()  # QEMU then flushes what the image printed
+            try:
+                self.process.wait(timeout=5)
+            except subprocess.TimeoutExpired:
+                self.process.kill()
+                self.process.wait()
+        self._reader.join(timeout=5)
 
     def output(self) -> str:
         return "\n".join(text for _, text in self.lines)
@@ -79,19 +86,20 @@ def burst_pattern(n: int) -> bytes:
     return bytes(0x80 | ((i * 7 + 3) & 0x7F) for i in range(n))
 
 
-def uart_burst(args: argparse.Namespace, deadline: float) -> Qemu:
-    folder = tempfile.mkdtemp(prefix="fastnav-board-")
-    path = os.path.join(folder, "uart0.sock")
-    qemu = Qemu(args.qemu, args.image, f"unix:{path},server=on,wait=on")
+def connect_unix(path: str, qemu: Qemu, deadline: float) -> socket.socket:
     link = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
     while True:
         try:
             link.connect(path)
-            break
+            return link
         except (FileNotFoundError, ConnectionRefusedError):
             if time.monotonic() > deadline or qemu.process.poll() is not None:
-                raise Failure(f"UART0: QEMU never listened on {path}")
+                raise Failure(f"QEMU never listened on {path}")
             time.sleep(0.05)
+
+
+def serve_bursts(link: socket.socket, name: str, deadline: float) -> None:
+    """Answers the image's "send N" lines on one UART until its "done"."""
     pending = bytearray()
 
     def receive() -> None:
@@ -99,9 +107,9 @@ def uart_burst(args: argparse.Namespace, deadline: float) -> Qemu:
         try:
             chunk = link.recv(4096)
         except socket.timeout:
-            raise Failure("UART0: nothing more from the image within the time-out")
+            raise Failure(f"{name}: nothing more from the image within the time-out")
         if not chunk:
-            raise Failure("UART0: the image's side closed")
+            raise Failure(f"{name}: the image's side closed")
         pending.extend(chunk)
 
     def next_line() -> str:
@@ -116,26 +124,34 @@ def uart_burst(args: argparse.Namespace, deadline: float) -> Qemu:
     while True:
         line = next_line()
         if line == "done":
-            break
+            return
         if not line.startswith("send "):
-            raise Failure(f"UART0: expected 'send N' or 'done', got {line!r}")
+            raise Failure(f"{name}: expected 'send N' or 'done', got {line!r}")
         sent = burst_pattern(int(line.split()[1]))
         link.sendall(sent)
-        while not pending or pending[0] >= 0x80 and not any(b < 0x80 for b in pending):
-            receive()  # the echo ends where the image's next request begins
+        while not any(b < 0x80 for b in pending):
+            receive()  # the echo ends where the image's next line begins
         end = next(i for i, b in enumerate(pending) if b < 0x80)
         echo = bytes(pending[:end])
         del pending[:end]
         bursts += 1
         if not echo or sent[:len(echo)] != echo:
             first_bad = next((i for i, (a, b) in enumerate(zip(sent, echo)) if a != b), len(echo))
-            raise Failure(f"UART0 burst {bursts}: the echo ({len(echo)} bytes) is not what was sent "
+            raise Failure(f"{name} burst {bursts}: the echo ({len(echo)} bytes) is not what was sent "
                           f"({len(sent)} bytes), first difference at byte {first_bad}")
         if bursts == 1 and echo != sent:
-            raise Failure(f"UART0 burst 1: {len(sent)} bytes sent, {len(echo)} echoed: bytes were lost")
-        print(f"UART0 burst {bursts}: {len(sent)} bytes sent, the first {len(echo)} echoed intact")
-    link.close()
-    return qemu
+            raise Failure(f"{name} burst 1: {len(sent)} bytes sent, {len(echo)} echoed: bytes were lost")
+        print(f"{name} burst {bursts}: {len(sent)} bytes sent, the first {len(echo)} echoed intact")
+
+
+def uart_burst(qemu: Qemu, paths: list[str], deadline: float) -> None:
+    links = [connect_unix(p, qemu, deadline) for p in paths]  # QEMU waits for each in turn
+    try:
+        for i, link in enumerate(links):
+            serve_bursts(link, f"UART{i}", deadline)
+    finally:
+        for link in links:
+            link.close()
 
 
 def check_watchdog_resets(qemu: Qemu, uart0: bytes) -> None:
@@ -156,12 +172,6 @@ def check_watchdog_resets(qemu: Qemu, uart0: bytes) -> None:
               f"({'by the warning handler' if boot == 1 else 'by the watchdog itself, its handler wedged'})")
 
 
-def reset_test(args: argparse.Namespace, deadline: float) -> tuple[Qemu, str]:
-    folder = tempfile.mkdtemp(prefix="fastnav-board-")
-    path = os.path.join(folder, "uart0.bin")
-    return Qemu(args.qemu, args.image, f"file:{path}"), path
-
-
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--qemu", required=True)
@@ -170,15 +180,19 @@ def main() -> int:
     parser.add_argument("test", choices=["uart_burst", "clock", "watchdog", "fault"])
     args = parser.parse_args()
     deadline = time.monotonic() + args.timeout
-    qemu: Qemu | None = None
+    folder = tempfile.mkdtemp(prefix="fastnav-board-")
+    sockets = [os.path.join(folder, f"uart{i}.sock") for i in (0, 1)]
+    uart0_file = os.path.join(folder, "uart0.bin") if args.test in ("watchdog", "fault") else None
+    if args.test == "uart_burst":
+        serials = [f"unix:{p},server=on,wait=on" for p in sockets]
+    elif uart0_file is not None:
+        serials = [f"file:{uart0_file}"]
+    else:
+        serials = ["none"]
+    qemu = Qemu(args.qemu, args.image, serials)
     try:
-        uart0_file = None
         if args.test == "uart_burst":
-            qemu = uart_burst(args, deadline)
-        elif args.test == "clock":
-            qemu = Qemu(args.qemu, args.image, "none")
-        else:
-            qemu, uart0_file = reset_test(args, deadline)
+            uart_burst(qemu, sockets, deadline)
         rc = qemu.wait(deadline)
         print(qemu.output())
         if rc != 0:
@@ -198,11 +212,12 @@ def main() -> int:
                 raise Failure(f"UART0: expected the queued line, whole, then the STOP; got {uart0!r}")
             print("UART0: the line queued before the fault, whole, then the STOP")
     except Failure as failure:
-        if qemu is not None:
-            qemu.stop()
-            print(qemu.output())
+        qemu.stop()
+        print(qemu.output())
         print(f"board test {args.test}: FAILED: {failure}")
         return 1
+    finally:
+        qemu.stop()  # whatever went wrong, no QEMU outlives the test
     print(f"board test {args.test}: PASS")
     return 0
 
