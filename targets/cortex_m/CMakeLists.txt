@@ -71,6 +71,13 @@ if(FASTNAV_QEMU_SYSTEM_ARM)
   add_test(NAME "cortex_m: the image's exit status comes back through semihosting"
     COMMAND sh -c "\"$0\" \"$@\"; test $? -eq 7" ${_qemu} $<TARGET_FILE:cortex_m_probe_exit_status>)
   set_tests_properties("cortex_m: the image's exit status comes back through semihosting" PROPERTIES TIMEOUT 60)
+  # A fault without the board: reported with its kind, and exit status 3.
+  fastnav_cortex_m_image(cortex_m_probe_hard_fault probes/hard_fault.cpp)
+  set(_fault_probe "cortex_m: a fault in an image without the board is reported and exits 3")
+  add_test(NAME ${_fault_probe}
+    COMMAND sh -c "out=$(\"$0\" \"$@\" 2>&1); rc=$?; echo \"$out\"; test $rc -eq 3 && echo \"$out\" | grep -q 'FAULT hard_fault, PC'"
+      ${_qemu} $<TARGET_FILE:cortex_m_probe_hard_fault>)
+  set_tests_properties(${_fault_probe} PROPERTIES TIMEOUT 60)
 
   # The board tests: each image on mps2-an386 under run_board_test.py, which wires its UART0
   # and checks what it says there and through semihosting, under a hard time-out.
