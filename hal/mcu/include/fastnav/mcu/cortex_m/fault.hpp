@@ -2,8 +2,9 @@
 // What a Cortex-M does when it faults, in parts the board composes in its fault vectors:
 // record the fault where the next boot can read it (64 bytes of RAM that neither the startup
 // nor a loader touches: the board's linker script must define `fastnav_persistent_record`
-// there, outside every section; targets/cortex_m/mps2_an386.ld does), say the last words the firmware installed (e.g. a prepared Pioneer
-// STOP written to the robot's UART by polling), then reset the system.
+// there, outside every section; targets/cortex_m/mps2_an386.ld does), say the last words the
+// firmware installed (e.g. a prepared Pioneer STOP written to the robot's UART by polling),
+// then reset the system.
 // Everything here runs in a fault or NMI handler: no interrupts, no clock, no heap.
 #include <cstdint>
 
