@@ -48,6 +48,7 @@ LAYERS: dict[str, tuple[str, ...]] = {
     "posix backend": ("hal/posix/",),
     "bridge backend": ("hal/bridge/",),
     "host link codec": ("hal/host_link/",),
+    "mcu backend": ("hal/mcu/",),
     "sim model": ("host_sim/model/",),
     "sim backend": ("host_sim/backend/",),
     "controller": ("app/navigator/",),
@@ -71,6 +72,8 @@ RULES: dict[str, tuple[tuple[str, ...] | str, str]] = {
                        "with the Pioneer codec (never the client)"),
     "host link codec": (("core", "hal interfaces"),
                         "pure code for both ends of the host link (fastnav mcu, the firmware): never a backend"),
+    "mcu backend": (("core", "hal interfaces"),
+                    "a backend: the microcontroller's clock, UART, watchdog and faults over the interfaces and core"),
     "sim model": (("core",), "the simulation model (world, kinematics, sonar casting) is core only"),
     "sim backend": (("core", "hal interfaces", "pioneer codec", "sim model"),
                     "the simulator's HAL side: the interfaces, the Pioneer codec (it speaks the robot's side), "
