@@ -63,9 +63,22 @@ void HostLinkService::poll(hal::Micros now_us) noexcept {
   }
 }
 
+// The CRC a request's frame carried: it tells a retry from a new request with the same number.
+static std::uint16_t request_crc(const hl::Received& r) noexcept {
+  const std::array<std::uint8_t, 5> header{r.version, r.type, r.sequence, static_cast<std::uint8_t>(r.payload.size() & 0xFFU),
+                                           static_cast<std::uint8_t>(r.payload.size() >> 8U)};
+  return hl::crc16(r.payload, hl::crc16(header));
+}
+
 void HostLinkService::handle(const hl::Received& request, hal::Micros now_us) noexcept {
   ++stats_.requests;
   const auto type = static_cast<hl::MessageType>(request.type);
+  if (has_last_ && request.type == last_type_ && request.sequence == last_sequence_ &&
+      now_us - last_at_us_ <= kRetryWindowUs && request_crc(request) == last_crc_) {
+    ++stats_.retries;
+    send(last_reply_);
+    return;
+  }
   std::optional<hl::ErrorCode> error;
   if (request.version != hl::kProtocolVersion) {
     error = hl::ErrorCode::version;
@@ -89,10 +102,20 @@ void HostLinkService::handle(const hl::Received& request, hal::Micros now_us) no
   }
   if (error) {
     ++stats_.errors_sent;
-    send(hl::encode_error(request.sequence, {type, *error}));
+    answer(request, hl::encode_error(request.sequence, {type, *error}), now_us);
   } else {
-    send(hl::encode_ack(request.sequence, type));
+    answer(request, hl::encode_ack(request.sequence, type), now_us);
   }
+}
+
+void HostLinkService::answer(const hl::Received& request, const hl::Frame& reply, hal::Micros now_us) noexcept {
+  has_last_ = true;
+  last_type_ = request.type;
+  last_sequence_ = request.sequence;
+  last_crc_ = request_crc(request);
+  last_at_us_ = now_us;
+  last_reply_ = reply;
+  send(reply);
 }
 
 std::optional<hl::ErrorCode> HostLinkService::apply(hl::MessageType type, std::span<const std::uint8_t> payload,

@@ -215,6 +215,28 @@ TEST_CASE("host link service: while a run goes, a new map, start or goal is refu
   CHECK_FALSE(b.control.start);
 }
 
+TEST_CASE("host link service: a request sent again after a lost reply gets the same reply, applied once") {
+  Board b;
+  REQUIRE_FALSE(b.upload(room(), 30, 20));
+  REQUIRE_FALSE(b.ask(hl::encode_set_start(++b.seq, {-850, 650, 0})));
+  const hl::Frame goal = hl::encode_set_goal(++b.seq, {1550, 650});
+  CHECK_FALSE(b.ask(goal));
+  CHECK_FALSE(b.ask(goal));  // the retry: acked again, not `busy`
+  CHECK(b.control.runs == 1);
+  CHECK(b.service.stats().retries == 1);
+  // Another goal under the same number is a new request.
+  CHECK(b.ask(hl::encode_set_goal(b.seq, {1450, 650})) == hl::ErrorCode::busy);
+  // So is the same frame once the retry window has passed.
+  b.control.stop();
+  CHECK_FALSE(b.ask(hl::encode_set_goal(++b.seq, {1350, 650})));
+  const hl::Frame again = hl::encode_set_goal(++b.seq, {1250, 650});
+  b.control.stop();
+  CHECK_FALSE(b.ask(again));
+  b.now += fw::HostLinkService::kRetryWindowUs + 1;
+  CHECK(b.ask(again) == hl::ErrorCode::busy);
+  CHECK(b.control.runs == 3);
+}
+
 TEST_CASE("host link service: uploads out of order, incomplete, oversized or with a wrong CRC are refused") {
   Board b;
   const std::vector<std::uint8_t> cells = room();

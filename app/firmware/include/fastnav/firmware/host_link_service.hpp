@@ -20,6 +20,7 @@ struct HostLinkStats {
   std::uint32_t errors_sent = 0;   ///< requests refused with an `error` reply
   std::uint32_t telemetry_sent = 0;
   std::uint32_t send_failures = 0; ///< replies the UART did not take in time
+  std::uint32_t retries = 0;       ///< requests received again, answered with the same reply
 };
 
 class HostLinkService {
@@ -28,6 +29,10 @@ class HostLinkService {
   static constexpr std::size_t kMaxBytesPerPoll = 512;
   /// How long a reply may wait for room in the UART's transmitter.
   static constexpr hal::Micros kSendTimeoutUs = 50 * hal::kMicrosPerMilli;
+  /// A request received again (same type, sequence and CRC) within this long is a retry whose
+  /// reply was lost: it gets the same reply again and is not applied twice (a goal resent
+  /// after a lost ack must not meet `busy` from the run it started).
+  static constexpr hal::Micros kRetryWindowUs = 2 * hal::kMicrosPerSecond;
 
   /// `firmware_version` goes in the hello reply. The references must outlive the service.
   HostLinkService(hal::ByteStream& link, MapStore& map, BoardControl& control, std::uint16_t firmware_version) noexcept;
@@ -59,6 +64,8 @@ class HostLinkService {
   /// Whether the cells from `offset` on are `cells` already (a chunk sent twice). O(cells).
   bool holds(std::uint32_t offset, std::span<const std::uint8_t> cells) const noexcept;
   void send(const host_link::Frame& frame) noexcept;
+  /// Sends `reply` and keeps it as the answer to a retry of `request`.
+  void answer(const host_link::Received& request, const host_link::Frame& reply, hal::Micros now_us) noexcept;
 
   hal::ByteStream& link_;
   MapStore& map_;
@@ -75,6 +82,13 @@ class HostLinkService {
   bool fresh_start_ = false;  ///< a start set since the last run began
   bool ran_on_map_ = false;   ///< a run began on this map: the next may go on from its end
   core::Pose2 start_{};
+  // The last request that changed something, and its reply (for retries).
+  bool has_last_ = false;
+  std::uint8_t last_type_ = 0;
+  std::uint8_t last_sequence_ = 0;
+  std::uint16_t last_crc_ = 0;
+  hal::Micros last_at_us_ = 0;
+  host_link::Frame last_reply_{};
   // Telemetry.
   hal::Micros telemetry_period_us_ = 0;
   hal::Micros next_telemetry_us_ = 0;
