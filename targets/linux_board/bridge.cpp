@@ -294,11 +294,27 @@ cli::OpenedTelemetry open_telemetry(const std::string& text) {
   return out;
 }
 
+/// One link endpoint opened once, as a bridge endpoint with --exit-on-loss opens it (`fastnav mcu`).
+hal::Result<std::unique_ptr<hal::ByteStream>> open_link(const std::string& text, hal::Micros timeout_us) {
+  using R = hal::Result<std::unique_ptr<hal::ByteStream>>;
+  bridge::RelayEndpoint endpoint;
+  std::string error;
+  bool bad_address = false;
+  if (!make_relay_endpoint(text, clock(), true, endpoint, error, bad_address)) {
+    return R::failure(error, bad_address ? hal::Failure::bad_input : hal::Failure::failed);
+  }
+  bridge::OpenedStream opened = endpoint.open(timeout_us);
+  if (opened.stream) return R::success(std::move(opened.stream));
+  if (opened.error.empty()) return R::failure(text + ": nobody connected within the connect time-out");
+  return R::failure(opened.error, opened.permanent ? hal::Failure::permanent : hal::Failure::failed);
+}
+
 }  // namespace
 
 void add_bridge_tools(cli::Platform& platform) {
   platform.open_bridge = [](const cli::BridgeRequest& r) { return open_bridge(r, clock()); };
   platform.open_telemetry = open_telemetry;
+  platform.open_link = open_link;
 }
 
 }  // namespace fastnav::linux_board

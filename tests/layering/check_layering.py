@@ -83,7 +83,7 @@ RULES: dict[str, tuple[tuple[str, ...] | str, str]] = {
     "firmware app": (("core", "hal interfaces", "controller", "host link codec"),
                      "the firmware's parts around the controller are flashed too: core, the interfaces, "
                      "the controller, the host link's codec"),
-    "app": (("core", "hal interfaces", "controller"),
+    "app": (("core", "hal interfaces", "controller", "host link codec"),
             "the host tools: core, the interfaces and the controller; never a backend or the simulator"),
     "targets": (ANYTHING, "the composition roots build the backends and hand them to the app"),
 }

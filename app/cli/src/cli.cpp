@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "known_map.hpp"
 #include "names.hpp"
 #include "option_checks.hpp"
 #include "text_numbers.hpp"
@@ -34,6 +35,45 @@ core::Heuristic heuristic_from(const std::string& name) {
   std::string lower = name;
   for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return heuristic_names().at(lower);
+}
+
+/// `fastnav mcu hello|status|upload|goal|stop|watch --link ENDPOINT`: the firmware's host link.
+void add_mcu_command(CLI::App& app, McuArgs& mcu, const std::string& endpoint_forms, int& rc, const Platform& platform) {
+  auto* mc = app.add_subcommand("mcu", "command the firmware over its host link: hello, status, upload, goal, stop, watch");
+  mc->require_subcommand(1);
+  const auto add_common = [&](CLI::App* sub) {
+    sub->add_option("--link", mcu.link, "the board's host link: " + endpoint_forms)->required()->option_text("ENDPOINT");
+    sub->add_flag("--json", mcu.json, "print one JSON object (per message for watch)");
+    sub->add_option("--connect-timeout", mcu.connect_timeout_s, "how long to wait for the link to open (default 5 s)")
+        ->check(number_in(0.0, 3600.0, "a number of seconds from 0 to 3600"));
+    sub->add_option("--reply-timeout", mcu.reply_timeout_s, "how long to wait for each reply before sending again (default 0.5 s)")
+        ->check(number_in(0.01, 60.0, "a number of seconds from 0.01 to 60"));
+    sub->add_option("--attempts", mcu.attempts, "how many times a request is sent before giving up (default 4)")
+        ->check(number_in(1.0, 100.0, "a count from 1 to 100"));
+    sub->callback([&mcu, &rc, &platform, sub] {
+      mcu.action = sub->get_name();
+      rc = mcu_command(mcu, platform);
+    });
+  };
+  add_common(mc->add_subcommand("hello", "the board's protocol and firmware versions and its map capacity"));
+  add_common(mc->add_subcommand("status", "the controller's state, pose, goal, counters and reason"));
+  auto* up = mc->add_subcommand("upload", "upload a known map (and a start pose); refused while a run goes");
+  add_common(up);
+  up->add_option("--map", mcu.map, known_map_help())->required()->option_text("FILE");
+  up->add_option("--resolution", mcu.resolution_m, "metres per cell of a Moving AI map or an image (default 0.1)")
+      ->check(number_in(0.01, 10.0, "a cell size from 0.01 to 10 m"));
+  up->add_option("--start", mcu.start, "x,y,heading in the map frame (metres, metres, degrees)")->option_text("X,Y,DEG");
+  auto* go = mc->add_subcommand("goal", "start a run to a goal (from --start, else from where the last run ended)");
+  add_common(go);
+  go->add_option("--goal", mcu.goal, "x,y in the map frame (metres)")->required()->option_text("X,Y");
+  go->add_option("--start", mcu.start, "x,y,heading in the map frame (metres, metres, degrees)")->option_text("X,Y,DEG");
+  add_common(mc->add_subcommand("stop", "stop the run; the robot is commanded to stop"));
+  auto* wa = mc->add_subcommand("watch", "print the board's telemetry");
+  add_common(wa);
+  wa->add_option("--hz", mcu.watch_hz, "messages per second (default 2)")->check(number_in(0.02, 100.0, "a rate from 0.02 to 100 Hz"));
+  wa->add_option("--seconds", mcu.seconds, "stop after S seconds")->check(number_in(0.0, 1e7, "a number of seconds"));
+  wa->add_option("--count", mcu.count, "stop after N messages")->check(number_in(0.0, 1e12, "a count"));
+  wa->add_flag("--until-done", mcu.until_done, "stop once the run arrived, was found unreachable or faulted");
 }
 
 }  // namespace
@@ -251,6 +291,8 @@ void Tool::add_host_commands() {
       ->check(number_in(0.0, 1e7, "a number of seconds from 0 to 1e7"));
   te->add_flag("--json", telemetry.json, "one JSON object per record");
   te->callback([&] { rc = telemetry_command(telemetry, platform); });
+
+  add_mcu_command(app, t.keep<McuArgs>(), endpoint_forms, rc, platform);
 }
 
 }  // namespace fastnav::cli

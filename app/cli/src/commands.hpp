@@ -144,6 +144,25 @@ struct BridgeArgs {
 };
 int bridge_command(const BridgeArgs& args, const Platform& platform);
 
+/// `fastnav mcu ACTION`: the firmware's host link (cmd_mcu.cpp).
+struct McuArgs {
+  std::string action;        ///< hello, status, upload, goal, stop, watch
+  std::string link;          ///< the host link's endpoint (`fastnav bridge`'s forms)
+  std::string map;           ///< upload: the known map
+  double resolution_m = 0.0; ///< upload: a Moving AI map's or an image's cell size (0: the default)
+  std::string start;         ///< upload, goal: x,y,heading (metres, metres, degrees)
+  std::string goal;          ///< goal: x,y (metres)
+  bool json = false;
+  double connect_timeout_s = 5.0;
+  double reply_timeout_s = 0.5;
+  int attempts = 4;
+  double watch_hz = 2.0;     ///< watch: telemetry messages per second
+  double seconds = 0.0;      ///< watch: stop after this long (0: no limit)
+  std::uint64_t count = 0;   ///< watch: stop after this many (0: no limit)
+  bool until_done = false;   ///< watch: stop at arrived, unreachable or fault
+};
+int mcu_command(const McuArgs& args, const Platform& platform);
+
 struct TelemetryArgs {
   std::string from;          ///< can:IFACE[:ID], udpcan:LOCAL:PEER[:ID] or tcp:HOST:PORT
   std::uint64_t count = 0;   ///< stop after this many records (0: no limit)

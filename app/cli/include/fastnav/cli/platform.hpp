@@ -12,7 +12,9 @@
 #include "fastnav/core/geometry.hpp"
 #include "fastnav/core/grid.hpp"
 #include "fastnav/core/robot.hpp"
+#include "fastnav/hal/byte_stream.hpp"
 #include "fastnav/hal/io_result.hpp"
+#include "fastnav/hal/result.hpp"
 #include "fastnav/hal/robot_base.hpp"
 #include "fastnav/hal/telemetry_sink.hpp"
 #include "fastnav/hal/time.hpp"
@@ -168,6 +170,11 @@ struct Platform {
   /// Opens a telemetry output on an endpoint (`fastnav run --telemetry`); it sends in the
   /// background from then on. Null if unavailable.
   std::function<OpenedTelemetrySink(const TelemetrySinkRequest& request)> open_telemetry_sink;
+  /// Opens a byte-stream link endpoint (`fastnav bridge`'s forms: serial:, tcp:, tcp-listen:,
+  /// pty:, can:, udpcan:), waiting at most `timeout_us` for it (`fastnav mcu`'s host link).
+  /// A malformed endpoint fails with Failure::bad_input. Null if unavailable.
+  std::function<hal::Result<std::unique_ptr<hal::ByteStream>>(const std::string& endpoint, hal::Micros timeout_us)>
+      open_link;
   /// Whether stderr is a terminal (progress bars are drawn only there). Unset: it is not.
   std::function<bool()> stderr_is_terminal;
 };
