@@ -35,82 +35,63 @@ bool serial_error_is_permanent(const std::string& device) {
 /// A relay endpoint from its address; listeners and ptys are opened here, at once. Without
 /// `exit_on_loss` every endpoint waits for its peer (opened by the relay's thread, retrying)
 /// and is reopened after a loss; with it, as before: opened at start, and only TCP comes back.
-bool make_relay_endpoint(const std::string& text, const hal::Clock& clock, bool exit_on_loss,
-                         bridge::RelayEndpoint& out, std::string& error, bool& bad_address) {
+hal::Result<bridge::RelayEndpoint> relay_endpoint(const std::string& text, const hal::Clock& clock, bool exit_on_loss) {
+  using R = hal::Result<bridge::RelayEndpoint>;
   auto parsed = bridge::parse_link_endpoint(text);
-  if (!parsed) {
-    error = parsed.error;
-    bad_address = true;
-    return false;
-  }
+  if (!parsed) return R::failure(parsed.error, hal::Failure::bad_input);
   const bridge::LinkEndpoint e = *parsed.value;
+  bridge::RelayEndpoint out;
   out.name = text;
   out.reopen = !exit_on_loss;
   out.wait_at_start = !exit_on_loss;
   if (const auto* s = std::get_if<bridge::SerialEndpoint>(&e)) {
-    if (!posix::is_supported_baud(s->baud)) {  // the port's own message, at once
-      error = posix::open_serial(s->device, s->baud).error;
-      return false;
-    }
-    out.open = [d = s->device, b = s->baud](hal::Micros) -> bridge::OpenedStream {
+    if (!posix::is_supported_baud(s->baud)) return R::failure(posix::open_serial(s->device, s->baud).error);  // the port's own message, at once
+    out.open = [d = s->device, b = s->baud](hal::Micros) {
       auto port = posix::open_serial(d, b);
-      if (!port) return {nullptr, port.error, {}, serial_error_is_permanent(d)};
-      return {std::move(*port.value), {}, {}};
+      if (!port && serial_error_is_permanent(d)) port.kind = hal::Failure::permanent;
+      return bridge::plain_stream(std::move(port));
     };
   } else if (const auto* t = std::get_if<bridge::TcpEndpoint>(&e)) {
     if (t->listen) {
       auto listener = posix::TcpListener::open(t->host, t->port);
-      if (!listener) {
-        error = listener.error;
-        return false;
-      }
+      if (!listener) return R::failure(listener.error);
       std::fprintf(stderr, "fastnav bridge: %s listening on tcp %s:%u\n", text.c_str(), t->host.c_str(),
                    unsigned{(*listener.value)->port()});
       std::shared_ptr<posix::TcpListener> l(std::move(*listener.value));
       out.listener = true;
       out.wait_at_start = false;
-      out.open = [l](hal::Micros timeout) -> bridge::OpenedStream { return {l->accept(timeout), {}, {}}; };
+      out.open = [l](hal::Micros timeout) { return next_client(*l, timeout); };
     } else {
       out.reopen = true;  // as it always did, --exit-on-loss or not
-      out.open = [h = t->host, p = t->port](hal::Micros timeout) -> bridge::OpenedStream {
-        auto connection = posix::connect_tcp(h, p, timeout);
-        if (!connection) return {nullptr, connection.error, {}};
-        return {std::move(*connection.value), {}, {}};
+      out.open = [h = t->host, p = t->port](hal::Micros timeout) {
+        return bridge::plain_stream(posix::connect_tcp(h, p, timeout));
       };
     }
   } else if (const auto* p = std::get_if<bridge::PtyEndpointAddress>(&e)) {
     auto pty = posix::PtyEndpoint::open(p->link);
-    if (!pty) {
-      error = pty.error;
-      return false;
-    }
+    if (!pty) return R::failure(pty.error);
     std::fprintf(stderr, "fastnav bridge: %s serving pty %s -> %s\n", text.c_str(), p->link.c_str(),
                  (*pty.value)->slave_path().c_str());
     out.wait_at_start = false;
     auto held = std::make_shared<std::unique_ptr<posix::PtyEndpoint>>(std::move(*pty.value));
-    out.open = [held, text, link = p->link](hal::Micros) -> bridge::OpenedStream {
-      if (*held) return {std::move(*held), {}, {}};
+    out.open = [held, text, link = p->link](hal::Micros) {
+      if (*held) return bridge::StreamResult::success({std::move(*held), {}});
       auto again = posix::PtyEndpoint::open(link);  // a new pty at the same link
-      if (!again) return {nullptr, again.error, {}};
-      std::fprintf(stderr, "fastnav bridge: %s serving pty %s -> %s\n", text.c_str(), link.c_str(),
-                   (*again.value)->slave_path().c_str());
-      return {std::move(*again.value), {}, {}};
+      if (again)
+        std::fprintf(stderr, "fastnav bridge: %s serving pty %s -> %s\n", text.c_str(), link.c_str(),
+                     (*again.value)->slave_path().c_str());
+      return bridge::plain_stream(std::move(again));
     };
   } else {
     if (exit_on_loss) {
-      if (auto probe = open_link_bus(e); !probe) {  // the bus's own message, before the relay starts
-        error = probe.error;
-        return false;
-      }
+      if (auto probe = open_link_bus(e); !probe) return R::failure(probe.error);  // the bus's own message, before the relay starts
     } else if (std::holds_alternative<bridge::CanEndpoint>(e)) {
-      if (auto can = posix::socketcan_available(); !can) {  // no AF_CAN: waiting would not help
-        error = "can " + std::get<bridge::CanEndpoint>(e).interface + ": " + can.error;
-        return false;
-      }
+      if (auto can = posix::socketcan_available(); !can)  // no AF_CAN: waiting would not help
+        return R::failure("can " + std::get<bridge::CanEndpoint>(e).interface + ": " + can.error);
     }
     out.open = [e, &clock](hal::Micros) { return open_can_link(e, clock); };
   }
-  return true;
+  return R::success(std::move(out));
 }
 
 class HostBridge final : public cli::BridgeSession {
@@ -182,22 +163,23 @@ class HostBridge final : public cli::BridgeSession {
   std::unique_ptr<bridge::Relay> relay_;
 };
 
-cli::OpenedBridge open_bridge(const cli::BridgeRequest& r, const hal::Clock& clock) {
-  cli::OpenedBridge out;
-  bridge::RelayEndpoint a, b;
-  if (!make_relay_endpoint(r.a, clock, r.exit_on_loss, a, out.error, out.bad_address)) return out;
-  if (!make_relay_endpoint(r.b, clock, r.exit_on_loss, b, out.error, out.bad_address)) return out;
+hal::Result<std::unique_ptr<cli::BridgeSession>> open_bridge(const cli::BridgeRequest& r, const hal::Clock& clock) {
+  using R = hal::Result<std::unique_ptr<cli::BridgeSession>>;
+  auto a = relay_endpoint(r.a, clock, r.exit_on_loss);
+  if (!a) return R::failure(a.error, a.kind);
+  auto b = relay_endpoint(r.b, clock, r.exit_on_loss);
+  if (!b) return R::failure(b.error, b.kind);
   std::unique_ptr<bridge::TelemetryPublisher> telemetry;
   if (!r.telemetry.empty()) {
-    bridge::TelemetryOutput o;
-    if (!make_telemetry_output(r.telemetry, o, out.error, out.bad_address, "fastnav bridge")) return out;
+    auto output = make_telemetry_output(r.telemetry, "fastnav bridge");
+    if (!output) return R::failure(output.error, output.kind);
     telemetry = std::make_unique<bridge::TelemetryPublisher>(
-        std::move(o), clock, static_cast<hal::Micros>(1e6 / std::max(r.telemetry_hz, 0.1)));
+        std::move(*output.value), clock, static_cast<hal::Micros>(1e6 / std::max(r.telemetry_hz, 0.1)));
   }
-  auto session = std::make_unique<HostBridge>(std::move(a), std::move(b), std::move(telemetry));
-  if (!session->start(out.error)) return out;
-  out.session = std::move(session);
-  return out;
+  auto session = std::make_unique<HostBridge>(std::move(*a.value), std::move(*b.value), std::move(telemetry));
+  std::string error;
+  if (!session->start(error)) return R::failure(error);
+  return R::success(std::move(session));
 }
 
 class HostTelemetrySource final : public cli::TelemetrySource {
@@ -252,14 +234,10 @@ class HostTelemetrySource final : public cli::TelemetrySource {
   std::string error_;
 };
 
-cli::OpenedTelemetry open_telemetry(const std::string& text) {
-  cli::OpenedTelemetry out;
+hal::Result<std::unique_ptr<cli::TelemetrySource>> open_telemetry(const std::string& text) {
+  using R = hal::Result<std::unique_ptr<cli::TelemetrySource>>;
   auto parsed = bridge::parse_telemetry_endpoint(text, true);
-  if (!parsed) {
-    out.error = parsed.error;
-    out.bad_address = true;
-    return out;
-  }
+  if (!parsed) return R::failure(parsed.error, hal::Failure::bad_input);
   const auto ids = [](std::uint32_t base, bool ext) {
     return std::vector<hal::CanFilter>{hal::CanFilter::exact(base, ext), hal::CanFilter::exact(base + 1, ext),
                                        hal::CanFilter::exact(base + 2, ext)};
@@ -268,30 +246,20 @@ cli::OpenedTelemetry open_telemetry(const std::string& text) {
     posix::SocketCanOptions o;
     o.filters = ids(c->tx_id, c->extended);
     auto bus = posix::SocketCanBus::open(c->interface, o);
-    if (!bus) {
-      out.error = bus.error;
-      return out;
-    }
-    out.source = std::make_unique<HostTelemetrySource>(std::move(*bus.value), nullptr, c->tx_id, c->extended);
-  } else if (const auto* u = std::get_if<bridge::UdpCanEndpoint>(&*parsed.value)) {
-    auto bus = posix::UdpCanBus::open(u->local_port, u->peer_port, ids(u->tx_id, u->extended));
-    if (!bus) {
-      out.error = bus.error;
-      return out;
-    }
-    out.source = std::make_unique<HostTelemetrySource>(std::move(*bus.value), nullptr, u->tx_id, u->extended);
-  } else {
-    const auto& t = std::get<bridge::TcpEndpoint>(*parsed.value);
-    auto stream = posix::connect_tcp(t.host, t.port, kOpenTimeout);
-    if (!stream) {
-      out.error = stream.error;
-      return out;
-    }
-    std::unique_ptr<hal::ByteStream> s = std::move(*stream.value);
-    auto bus = std::make_unique<bridge::StreamCanBus>(*s);
-    out.source = std::make_unique<HostTelemetrySource>(std::move(bus), std::move(s), bridge::kDefaultTelemetryId, false);
+    if (!bus) return R::failure(bus.error);
+    return R::success(std::make_unique<HostTelemetrySource>(std::move(*bus.value), nullptr, c->tx_id, c->extended));
   }
-  return out;
+  if (const auto* u = std::get_if<bridge::UdpCanEndpoint>(&*parsed.value)) {
+    auto bus = posix::UdpCanBus::open(u->local_port, u->peer_port, ids(u->tx_id, u->extended));
+    if (!bus) return R::failure(bus.error);
+    return R::success(std::make_unique<HostTelemetrySource>(std::move(*bus.value), nullptr, u->tx_id, u->extended));
+  }
+  const auto& t = std::get<bridge::TcpEndpoint>(*parsed.value);
+  auto stream = posix::connect_tcp(t.host, t.port, kOpenTimeout);
+  if (!stream) return R::failure(stream.error);
+  std::unique_ptr<hal::ByteStream> s = std::move(*stream.value);
+  auto bus = std::make_unique<bridge::StreamCanBus>(*s);
+  return R::success(std::make_unique<HostTelemetrySource>(std::move(bus), std::move(s), bridge::kDefaultTelemetryId, false));
 }
 
 }  // namespace

@@ -57,15 +57,15 @@ bool is_can_link(const bridge::LinkEndpoint& e) {
 }
 
 /// Opens a CAN link endpoint as a byte stream (the bus inside).
-bridge::OpenedStream open_can_link(const bridge::LinkEndpoint& e, const hal::Clock& clock) {
+bridge::StreamResult open_can_link(const bridge::LinkEndpoint& e, const hal::Clock& clock) {
   auto bus = open_link_bus(e);
-  if (!bus) return {nullptr, bus.error, {}};
+  if (!bus) return bridge::StreamResult::failure(bus.error, bus.kind);
   bridge::CanStreamOptions o;
   if (const auto* c = std::get_if<bridge::CanEndpoint>(&e)) o = can_stream_options(c->tx_id, c->rx_id, c->extended);
   if (const auto* u = std::get_if<bridge::UdpCanEndpoint>(&e)) o = can_stream_options(u->tx_id, u->rx_id, u->extended);
   auto stream = std::make_unique<bridge::CanByteStream>(std::move(*bus.value), clock, o);
   const bridge::CanByteStream* raw = stream.get();
-  return {std::move(stream), {}, [raw] { return link_stats(*raw); }};
+  return bridge::StreamResult::success({std::move(stream), [raw] { return link_stats(*raw); }});
 }
 
 }  // namespace fastnav::linux_board

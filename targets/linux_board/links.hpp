@@ -11,8 +11,9 @@
 #include "fastnav/bridge/telemetry_publisher.hpp"
 #include "fastnav/cli/platform.hpp"
 #include "fastnav/hal/can_bus.hpp"
-#include "fastnav/hal/time.hpp"
 #include "fastnav/hal/result.hpp"
+#include "fastnav/hal/time.hpp"
+#include "fastnav/posix/tcp_listener.hpp"
 
 namespace fastnav::linux_board {
 
@@ -24,18 +25,22 @@ hal::Result<std::unique_ptr<hal::CanBus>> open_link_bus(const bridge::LinkEndpoi
 /// Whether `e` is a can: or udpcan: endpoint.
 bool is_can_link(const bridge::LinkEndpoint& e);
 /// Opens a CAN link endpoint as a byte stream (the bus inside), with its link counters.
-bridge::OpenedStream open_can_link(const bridge::LinkEndpoint& e, const hal::Clock& clock);
+bridge::StreamResult open_can_link(const bridge::LinkEndpoint& e, const hal::Clock& clock);
+
+/// The next client of `listener` within `timeout_us`, or Failure::timed_out.
+bridge::StreamResult next_client(posix::TcpListener& listener, hal::Micros timeout_us);
 
 /// The bridge's telemetry output from its address (can:, udpcan:, tcp-listen:); `who` names
-/// the program in the "listening" line. False with `error` (and `bad_address`: malformed).
-bool make_telemetry_output(const std::string& text, bridge::TelemetryOutput& out, std::string& error, bool& bad_address,
-                           const char* who);
+/// the program in the "listening" line. A malformed address is a Failure::bad_input.
+hal::Result<bridge::TelemetryOutput> make_telemetry_output(const std::string& text, const char* who);
 
 /// `--robot ADDRESS`: the Pioneer client over serial:, tcp:, can: or udpcan: (ISO-TP), with
-/// the parameters `choice` names. Does not connect yet.
-cli::OpenedRobot open_pioneer(const std::string& text, const cli::RobotChoice& choice, const hal::Clock& clock);
+/// the parameters `choice` names. Does not connect yet. A malformed address, model or
+/// parameter file is a Failure::bad_input.
+hal::Result<cli::RobotHandle> open_pioneer(const std::string& text, const cli::RobotChoice& choice, const hal::Clock& clock);
 
 /// `run --telemetry`: the bridge's publisher as the controller's telemetry sink.
-cli::OpenedTelemetrySink open_telemetry_sink(const cli::TelemetrySinkRequest& r, const hal::Clock& clock);
+hal::Result<std::unique_ptr<hal::TelemetrySink>> open_telemetry_sink(const cli::TelemetrySinkRequest& r,
+                                                                     const hal::Clock& clock);
 
 }  // namespace fastnav::linux_board

@@ -2,7 +2,6 @@
 // tcp:HOST:PORT (hal/posix), can:IFACE[:TXID:RXID] and udpcan:LOCAL:PEER[:TXID:RXID] (ISO-TP,
 // hal/bridge); the parameters the user chose, and the reports the tool prints.
 #include <functional>
-#include <optional>
 #include <variant>
 
 #include "fastnav/pioneer/param_choice.hpp"
@@ -13,25 +12,23 @@
 namespace fastnav::linux_board {
 namespace {
 
-/// The base configuration for `choice` (the named model, the parameter file's text), or
-/// nothing with `out.error` set and `out.bad_address` (a usage error: exit 2).
-std::optional<pioneer::BaseConfig> base_config(const cli::RobotChoice& choice, cli::OpenedRobot& out) {
+/// The base configuration for `choice` (the named model, the parameter file's text), or why
+/// not as a Failure::bad_input (a usage error: exit 2).
+hal::Result<pioneer::BaseConfig> base_config(const cli::RobotChoice& choice) {
+  using R = hal::Result<pioneer::BaseConfig>;
   pioneer::ParamChoice chosen = pioneer::choose_params(choice.model, choice.params_file);
-  if (!chosen.ok()) {
-    out.error = chosen.error;
-    out.bad_address = true;
-    return std::nullopt;
-  }
+  if (!chosen.ok()) return R::failure(chosen.error, hal::Failure::bad_input);
   pioneer::BaseConfig config;
   config.model = chosen.model;
   config.params_file_text = std::move(chosen.file_text);
-  return config;
+  return R::success(std::move(config));
 }
 
-/// Puts `base` into `out` with its link diagnostics (the base's counters, and the CAN link's
-/// when `can_stats` holds them), model report and newest error.
-void attach(cli::OpenedRobot& out, std::unique_ptr<pioneer::PioneerBase> base, const cli::RobotChoice& choice,
-            std::shared_ptr<std::function<bridge::LinkStats()>> can_stats) {
+/// `base` with its link diagnostics (the base's counters, and the CAN link's when `can_stats`
+/// holds them), model report and newest error.
+cli::RobotHandle attach(std::unique_ptr<pioneer::PioneerBase> base, const cli::RobotChoice& choice,
+                        std::shared_ptr<std::function<bridge::LinkStats()>> can_stats) {
+  cli::RobotHandle out;
   pioneer::PioneerBase* raw = base.get();
   out.diagnostics = [raw, can_stats] {
     const pioneer::BaseHealth h = raw->health();
@@ -70,56 +67,47 @@ void attach(cli::OpenedRobot& out, std::unique_ptr<pioneer::PioneerBase> base, c
   };
   out.last_error = [raw] { return raw->health().last_error; };
   out.base = std::move(base);
+  return out;
 }
 
 bool is_can_address(const std::string& text) { return text.rfind("can:", 0) == 0 || text.rfind("udpcan:", 0) == 0; }
 
 }  // namespace
 
-cli::OpenedRobot open_pioneer(const std::string& text, const cli::RobotChoice& choice, const hal::Clock& clock) {
-  cli::OpenedRobot out;
+hal::Result<cli::RobotHandle> open_pioneer(const std::string& text, const cli::RobotChoice& choice,
+                                           const hal::Clock& clock) {
+  using R = hal::Result<cli::RobotHandle>;
   pioneer::LinkOpener opener;
   bool modem_preamble = false;
   std::shared_ptr<std::function<bridge::LinkStats()>> can_stats;
   if (is_can_address(text)) {
     auto parsed = bridge::parse_link_endpoint(text);
-    if (!parsed || !is_can_link(*parsed.value)) {
-      out.error = parsed ? "robot address '" + text + "': not a CAN address" : parsed.error;
-      out.bad_address = true;
-      return out;
-    }
+    if (!parsed) return R::failure(parsed.error, hal::Failure::bad_input);
+    if (!is_can_link(*parsed.value)) return R::failure("robot address '" + text + "': not a CAN address", hal::Failure::bad_input);
     const bridge::LinkEndpoint where = *parsed.value;
     // A clear error now rather than five silent reconnects later.
-    if (auto probe = open_link_bus(where); !probe) {
-      out.error = probe.error;
-      return out;
-    }
+    if (auto probe = open_link_bus(where); !probe) return R::failure(probe.error);
     can_stats = std::make_shared<std::function<bridge::LinkStats()>>();
     opener = [where, &clock, can_stats]() -> pioneer::LinkOpener::result_type {
-      bridge::OpenedStream s = open_can_link(where, clock);
-      *can_stats = s.stats;
-      if (!s.stream) return pioneer::LinkOpener::result_type::failure(s.error);
-      return pioneer::LinkOpener::result_type::success(std::move(s.stream));
+      bridge::StreamResult s = open_can_link(where, clock);
+      *can_stats = s ? s.value->stats : nullptr;
+      if (!s) return pioneer::LinkOpener::result_type::failure(s.error, s.kind);
+      return pioneer::LinkOpener::result_type::success(std::move(s.value->stream));
     };
   } else {
     auto address = posix::parse_robot_address(text);
-    if (!address) {
-      out.error = address.error;
-      out.bad_address = true;
-      return out;
-    }
+    if (!address) return R::failure(address.error, hal::Failure::bad_input);
     const posix::RobotAddress where = (*address.value);
     opener = [where] { return posix::open_robot_link(where, kOpenTimeout); };
     // ARIA's radio-modem string: harmless for a robot (it skips bytes before a header) and
     // needed by the serial-to-radio bridges some Pioneers carry.
     modem_preamble = std::holds_alternative<posix::SerialAddress>(where);
   }
-  std::optional<pioneer::BaseConfig> config = base_config(choice, out);
-  if (!config) return out;
-  config->session.send_modem_preamble = modem_preamble;
-  auto base = std::make_unique<pioneer::PioneerBase>(std::move(opener), clock, std::move(*config));
-  attach(out, std::move(base), choice, std::move(can_stats));
-  return out;
+  auto config = base_config(choice);
+  if (!config) return R::failure(config.error, config.kind);
+  config.value->session.send_modem_preamble = modem_preamble;
+  auto base = std::make_unique<pioneer::PioneerBase>(std::move(opener), clock, std::move(*config.value));
+  return R::success(attach(std::move(base), choice, std::move(can_stats)));
 }
 
 }  // namespace fastnav::linux_board

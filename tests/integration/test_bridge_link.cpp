@@ -55,18 +55,16 @@ TEST_CASE("bridge link: PioneerBase drives the emulator through TCP <-> CAN (ISO
   bridge::RelayEndpoint robot;
   robot.name = "tcp:127.0.0.1:" + std::to_string(server->port());
   robot.reopen = true;
-  robot.open = [port = server->port()](hal::Micros timeout) -> bridge::OpenedStream {
-    auto s = posix::connect_tcp("127.0.0.1", port, timeout);
-    if (!s) return {nullptr, s.error, {}};
-    return {std::move(*s.value), {}, {}};
+  robot.open = [port = server->port()](hal::Micros timeout) {
+    return bridge::plain_stream(posix::connect_tcp("127.0.0.1", port, timeout));
   };
   bridge::RelayEndpoint can;
   can.name = "can:loopback:0x601:0x600";
   bridge::CanByteStream* gateway_stream = nullptr;
-  can.open = [&](hal::Micros) -> bridge::OpenedStream {
+  can.open = [&](hal::Micros) {
     auto s = std::make_unique<bridge::CanByteStream>(*gateway_node, kClock, ids(0x601, 0x600));
     gateway_stream = s.get();
-    return {std::move(s), {}, {}};
+    return bridge::StreamResult::success({std::move(s), {}});
   };
   bridge::Relay relay(std::move(robot), std::move(can));
   REQUIRE(relay.start(2 * kMicrosPerSecond));
@@ -121,16 +119,15 @@ TEST_CASE("bridge link: the bridge restarts, the client reports the fault and re
   bridge::RelayEndpoint robot;
   robot.name = "tcp:robot";
   robot.reopen = true;
-  robot.open = [&, port = server->port()](hal::Micros timeout) -> bridge::OpenedStream {
+  robot.open = [&, port = server->port()](hal::Micros timeout) {
     auto s = posix::connect_tcp("127.0.0.1", port, timeout);
-    if (!s) return {nullptr, s.error, {}};
-    ++opens;
-    return {std::move(*s.value), {}, {}};
+    if (s) ++opens;
+    return bridge::plain_stream(std::move(s));
   };
   bridge::RelayEndpoint can;
   can.name = "can";
-  can.open = [&](hal::Micros) -> bridge::OpenedStream {
-    return {std::make_unique<bridge::CanByteStream>(*gateway_node, kClock, ids(0x601, 0x600)), {}, {}};
+  can.open = [&](hal::Micros) {
+    return bridge::StreamResult::success({std::make_unique<bridge::CanByteStream>(*gateway_node, kClock, ids(0x601, 0x600)), {}});
   };
   bridge::RelayOptions ro;
   ro.reopen_interval_us = 200 * kMicrosPerMilli;

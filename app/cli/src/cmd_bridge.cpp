@@ -146,11 +146,12 @@ int bridge_command(const BridgeArgs& args, const Platform& p) {
   request.telemetry = args.telemetry;
   request.telemetry_hz = args.telemetry_hz;
   request.exit_on_loss = args.exit_on_loss;
-  OpenedBridge opened = p.open_bridge(request);
-  if (!opened.session) {
+  auto opened = p.open_bridge(request);
+  if (!opened) {
     std::fprintf(stderr, "fastnav bridge: %s\n", opened.error.c_str());
-    return opened.bad_address ? 2 : 1;
+    return exit_status(opened.kind);
   }
+  BridgeSession& session = **opened.value;
   // The line scripts wait for before they connect to a listening endpoint.
   std::fprintf(stderr, "fastnav bridge: relaying %s <-> %s%s%s\n", args.a.c_str(), args.b.c_str(),
                args.telemetry.empty() ? "" : ", telemetry on ", args.telemetry.c_str());
@@ -161,7 +162,7 @@ int bridge_command(const BridgeArgs& args, const Platform& p) {
   const hal::Micros end = args.seconds > 0 ? start + static_cast<hal::Micros>(args.seconds * 1e6) : -1;
   BridgeStatus s;
   for (;;) {
-    s = opened.session->status();
+    s = session.status();
     const hal::Micros now = p.clock->now_us();
     const double elapsed = static_cast<double>(now - start) / 1e6;
     if (!s.running || signals.stopped() || (end >= 0 && now >= end)) break;
@@ -178,8 +179,8 @@ int bridge_command(const BridgeArgs& args, const Platform& p) {
     p.sleep(50 * hal::kMicrosPerMilli);
   }
   const bool failed = !s.running && !s.failure.empty();
-  opened.session->stop();
-  s = opened.session->status();
+  session.stop();
+  s = session.status();
   if (failed && s.failure.empty()) s.failure = "stopped";
   const double elapsed = static_cast<double>(p.clock->now_us() - start) / 1e6;
   if (args.json) {
@@ -198,11 +199,12 @@ int telemetry_command(const TelemetryArgs& args, const Platform& p) {
     return 1;
   }
   StopSignals signals;
-  OpenedTelemetry opened = p.open_telemetry(args.from);
-  if (!opened.source) {
+  auto opened = p.open_telemetry(args.from);
+  if (!opened) {
     std::fprintf(stderr, "fastnav telemetry: %s\n", opened.error.c_str());
-    return opened.bad_address ? 2 : 1;
+    return exit_status(opened.kind);
   }
+  TelemetrySource& source = **opened.value;
   const hal::Micros start = p.clock->now_us();
   const hal::Micros end = args.seconds > 0 ? start + static_cast<hal::Micros>(args.seconds * 1e6) : -1;
   std::uint64_t records = 0;
@@ -211,10 +213,10 @@ int telemetry_command(const TelemetryArgs& args, const Platform& p) {
     const hal::Micros now = p.clock->now_us();
     if (end >= 0 && now >= end) break;
     const hal::Micros wait = end >= 0 ? std::min<hal::Micros>(end - now, 200 * hal::kMicrosPerMilli) : 200 * hal::kMicrosPerMilli;
-    const hal::IoStatus st = opened.source->read(t, wait);
+    const hal::IoStatus st = source.read(t, wait);
     if (st == hal::IoStatus::timeout) continue;
     if (st != hal::IoStatus::ok) {
-      std::fprintf(stderr, "fastnav telemetry: %s: %s\n", args.from.c_str(), opened.source->error().c_str());
+      std::fprintf(stderr, "fastnav telemetry: %s: %s\n", args.from.c_str(), source.error().c_str());
       return 1;
     }
     ++records;

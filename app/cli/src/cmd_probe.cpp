@@ -129,11 +129,12 @@ void print(const ProbeReport& r, const ProbeArgs& a) {
 }  // namespace
 
 int probe_command(const ProbeArgs& a, const Platform& p) {
-  OpenedRobot opened = p.open_robot(a.robot, a.robot_choice);
-  if (!opened.base) {
-    std::fprintf(stderr, "fastnav probe: %s\n", opened.error.c_str());
-    return opened.bad_address ? 2 : 1;
+  auto handle = p.open_robot(a.robot, a.robot_choice);
+  if (!handle) {
+    std::fprintf(stderr, "fastnav probe: %s\n", handle.error.c_str());
+    return exit_status(handle.kind);
   }
+  RobotHandle& opened = *handle.value;
   hal::RobotBase& robot = *opened.base;
   ProbeReport r;
   const hal::BaseStatus c = robot.connect(static_cast<hal::Micros>(a.robot_choice.connect_timeout_s * 1e6));

@@ -171,21 +171,22 @@ int run_command(const RunArgs& a, const Platform& platform) {
       std::fprintf(stderr, "fastnav run: --telemetry is not available on this platform\n");
       return 2;
     }
-    OpenedTelemetrySink t = platform.open_telemetry_sink(TelemetrySinkRequest{a.telemetry, a.telemetry_hz});
-    if (!t.sink) {
-      std::fprintf(stderr, "fastnav run: --telemetry %s: %s\n", a.telemetry.c_str(), t.error.c_str());
-      return t.bad_address ? 2 : 1;
+    auto sink = platform.open_telemetry_sink(TelemetrySinkRequest{a.telemetry, a.telemetry_hz});
+    if (!sink) {
+      std::fprintf(stderr, "fastnav run: --telemetry %s: %s\n", a.telemetry.c_str(), sink.error.c_str());
+      return exit_status(sink.kind);
     }
-    telemetry = std::move(t.sink);
+    telemetry = std::move(*sink.value);
   } else if (a.telemetry_hz > 0) {
     std::fprintf(stderr, "fastnav run: --telemetry-hz needs --telemetry\n");
     return 2;
   }
-  OpenedRobot opened = platform.open_robot(a.robot, a.robot_choice);
-  if (!opened.base) {
-    std::fprintf(stderr, "fastnav run: %s\n", opened.error.c_str());
-    return opened.bad_address ? 2 : 1;
+  auto handle = platform.open_robot(a.robot, a.robot_choice);
+  if (!handle) {
+    std::fprintf(stderr, "fastnav run: %s\n", handle.error.c_str());
+    return exit_status(handle.kind);
   }
+  RobotHandle& opened = *handle.value;
   const hal::BaseStatus c = opened.base->connect(static_cast<hal::Micros>(a.robot_choice.connect_timeout_s * 1e6));
   if (c == hal::BaseStatus::refused) {
     std::fprintf(stderr,

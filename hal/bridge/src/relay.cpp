@@ -45,6 +45,13 @@ void add(LinkStats& sum, const LinkStats& s) {
   sum.error_frames += s.error_frames;
 }
 
+// An opener that succeeds without a stream, or fails without a reason, still gets one.
+StreamResult checked(StreamResult opened) {
+  if (opened && !opened.value->stream) return StreamResult::failure("could not be opened");
+  if (!opened && opened.error.empty()) opened.error = "could not be opened";
+  return opened;
+}
+
 }  // namespace
 
 const char* to_string(EndpointState s) noexcept {
@@ -108,15 +115,15 @@ bool Relay::start(hal::Micros open_timeout_us) {
   if (running_.load()) return true;
   for (Slot* s : {a_.get(), b_.get()}) {
     if (s->endpoint.listener || s->endpoint.wait_at_start) continue;
-    OpenedStream o = s->endpoint.open(open_timeout_us);
-    if (!o.stream) {
+    StreamResult o = checked(s->endpoint.open(open_timeout_us));
+    if (!o) {
       std::lock_guard lock(mutex_);
-      failure_ = s->endpoint.name + ": " + (o.error.empty() ? std::string("could not be opened") : o.error);
+      failure_ = s->endpoint.name + ": " + o.error;
       return false;
     }
     std::lock_guard lock(s->mutex);
-    s->stream = std::move(o.stream);
-    s->stats = std::move(o.stats);
+    s->stream = std::move(o.value->stream);
+    s->stats = std::move(o.value->stats);
     s->counters.up = true;
     s->counters.state = EndpointState::up;
     ++s->counters.opens;
@@ -182,13 +189,13 @@ bool Relay::reopen(Slot& slot, hal::Micros timeout_us) {
     sleep_for_us(std::min<hal::Micros>(due - now, 50 * hal::kMicrosPerMilli));
     return false;
   }
-  OpenedStream o = e.open(e.listener ? options_.read_timeout_us : timeout_us);
-  if (o.stream) {
+  StreamResult o = checked(e.open(e.listener ? options_.read_timeout_us : timeout_us));
+  if (o) {
     bool again = false;
     {
       std::lock_guard lock(slot.mutex);
-      slot.stream = std::move(o.stream);
-      slot.stats = std::move(o.stats);
+      slot.stream = std::move(o.value->stream);
+      slot.stats = std::move(o.value->stats);
       slot.counters.up = true;
       slot.counters.state = EndpointState::up;
       again = slot.counters.opens > 0;
@@ -199,8 +206,8 @@ bool Relay::reopen(Slot& slot, hal::Micros timeout_us) {
     log(e.name + (e.listener ? ": client connected" : again ? ": up again" : ": up"));
     return true;
   }
-  if (e.listener && o.error.empty()) return false;  // no client within the time-out: not an error
-  if (o.permanent) {
+  if (e.listener && o.kind == hal::Failure::timed_out) return false;  // no client yet: not an error
+  if (o.kind == hal::Failure::permanent) {
     {
       std::lock_guard lock(slot.mutex);
       ++slot.counters.open_failures;

@@ -95,8 +95,8 @@ void TelemetryPublisher::run() {
   while (!stop_.load()) {
     if (!output_.bus && !client_ && output_.accept) {
       // Waits for a client: paces the loop. Records published meanwhile are not sent.
-      OpenedStream o = output_.accept(period_us_ > 0 ? period_us_ : 100 * hal::kMicrosPerMilli);
-      client_ = std::move(o.stream);
+      StreamResult o = output_.accept(period_us_ > 0 ? period_us_ : 100 * hal::kMicrosPerMilli);
+      if (o) client_ = std::move(o.value->stream);
       if (!client_) continue;
     }
     if (period_us_ == 0) {  // one record per publish()

@@ -35,9 +35,9 @@ bridge::RelayEndpoint once(std::string name, std::vector<std::unique_ptr<hal::By
   bridge::RelayEndpoint e;
   e.name = std::move(name);
   e.reopen = reopen;
-  e.open = [pool, next](hal::Micros) -> bridge::OpenedStream {
-    if (*next >= pool->size()) return {nullptr, "no more streams", {}};
-    return {std::move((*pool)[(*next)++]), {}, {}};
+  e.open = [pool, next](hal::Micros) {
+    if (*next >= pool->size()) return bridge::StreamResult::failure("no more streams");
+    return bridge::StreamResult::success({std::move((*pool)[(*next)++]), {}});
   };
   return e;
 }
@@ -45,21 +45,21 @@ bridge::RelayEndpoint once(std::string name, std::vector<std::unique_ptr<hal::By
 bridge::RelayEndpoint can_endpoint(std::string name, hal::CanBus& bus, bool first) {
   bridge::RelayEndpoint e;
   e.name = std::move(name);
-  e.open = [&bus, first](hal::Micros) -> bridge::OpenedStream {
+  e.open = [&bus, first](hal::Micros) {
     bridge::CanStreamOptions o;
     o.tx_id = first ? 0x600 : 0x601;
     o.rx_id = first ? 0x601 : 0x600;
     auto s = std::make_unique<bridge::CanByteStream>(bus, kClock, o);
     bridge::CanByteStream* raw = s.get();
-    return {std::move(s), {}, [raw] {
-              const bridge::CanStreamStats st = raw->stats();
-              bridge::LinkStats l;
-              l.frames_in = st.rx.frames;
-              l.frames_out = st.tx.frames;
-              l.messages_in = st.rx.messages;
-              l.messages_out = st.tx.messages;
-              return l;
-            }};
+    return bridge::StreamResult::success({std::move(s), [raw] {
+                                            const bridge::CanStreamStats st = raw->stats();
+                                            bridge::LinkStats l;
+                                            l.frames_in = st.rx.frames;
+                                            l.frames_out = st.tx.frames;
+                                            l.messages_in = st.rx.messages;
+                                            l.messages_out = st.tx.messages;
+                                            return l;
+                                          }});
   };
   return e;
 }
@@ -205,16 +205,17 @@ struct LateEndpoint {
     e.reopen = true;
     e.wait_at_start = true;
     e.open = [pool = pool, attempts = attempts, mutex = mutex, failures = failures,
-              permanent = permanent](hal::Micros) -> bridge::OpenedStream {
+              permanent = permanent](hal::Micros) {
       std::lock_guard lock(*mutex);
       attempts->push_back(std::chrono::steady_clock::now());
       if (*failures > 0 || pool->empty()) {
         --*failures;
-        return {nullptr, "tcp 127.0.0.1:9: Connection refused", {}, permanent};
+        return bridge::StreamResult::failure("tcp 127.0.0.1:9: Connection refused",
+                                             permanent ? hal::Failure::permanent : hal::Failure::failed);
       }
       auto s = std::move(pool->front());
       pool->erase(pool->begin());
-      return {std::move(s), {}, {}};
+      return bridge::StreamResult::success({std::move(s), {}});
     };
     return e;
   }

@@ -15,6 +15,7 @@ enum class Failure : std::uint8_t {
   failed,     ///< it did not work now (a device absent, a file unreadable): trying again may help
   bad_input,  ///< what was asked is malformed (an address, a file's text): a usage error
   permanent,  ///< it cannot work here (no AF_CAN, a baud rate the OS lacks): retrying cannot help
+  timed_out,  ///< nothing came within the time-out (a listener without a client): no error, ask again
 };
 
 template <class T>

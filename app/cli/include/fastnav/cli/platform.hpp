@@ -13,6 +13,7 @@
 #include "fastnav/core/grid.hpp"
 #include "fastnav/core/robot.hpp"
 #include "fastnav/hal/io_result.hpp"
+#include "fastnav/hal/result.hpp"
 #include "fastnav/hal/robot_base.hpp"
 #include "fastnav/hal/telemetry_sink.hpp"
 #include "fastnav/hal/time.hpp"
@@ -43,10 +44,9 @@ struct RobotModelReport {
   bool config_is_number(std::size_t i) const { return !config[i].second.empty() && config[i].second[0] != '"'; }
 };
 
-struct OpenedRobot {
-  std::unique_ptr<hal::RobotBase> base;  ///< null on error
-  std::string error;                     ///< why not, one line
-  bool bad_address = false;              ///< the address or the robot choice is malformed (a usage error)
+/// A robot the platform opened: its base, and what the backend can tell of its link.
+struct RobotHandle {
+  std::unique_ptr<hal::RobotBase> base;  ///< never null in an open that succeeded
   /// Link diagnostics for the probe (counters of the backend), or empty.
   std::function<std::string()> diagnostics;
   /// The model in use and the robot's CONFIG, or empty.
@@ -105,11 +105,6 @@ struct BridgeRequest {
   /// every endpoint waits for its peer and is reopened when it is back.
   bool exit_on_loss = false;
 };
-struct OpenedBridge {
-  std::unique_ptr<BridgeSession> session;  ///< null on error
-  std::string error;
-  bool bad_address = false;
-};
 
 /// `fastnav telemetry`: one record, decoded.
 struct TelemetrySample {
@@ -129,29 +124,22 @@ class TelemetrySource {
   virtual hal::IoStatus read(TelemetrySample& sample, hal::Micros timeout_us) = 0;
   virtual std::string error() const = 0;
 };
-struct OpenedTelemetry {
-  std::unique_ptr<TelemetrySource> source;
-  std::string error;
-  bool bad_address = false;
-};
 
 /// `fastnav run --telemetry`: the controller's own telemetry output.
 struct TelemetrySinkRequest {
   std::string endpoint;  ///< can:IFACE[:ID], udpcan:LOCAL:PEER[:ID] or tcp-listen:HOST:PORT
   double hz = 0.0;       ///< records per second; 0: one per record published (per control cycle)
 };
-struct OpenedTelemetrySink {
-  std::unique_ptr<hal::TelemetrySink> sink;  ///< null on error
-  std::string error;
-  bool bad_address = false;  ///< the endpoint itself is malformed (a usage error)
-};
+/// A command's exit status for a platform call that failed: 2 for a usage error (a malformed
+/// address, model or file: Failure::bad_input), 1 for anything else.
+inline int exit_status(hal::Failure why) noexcept { return why == hal::Failure::bad_input ? 2 : 1; }
 
 struct Platform {
   const hal::Clock* clock = nullptr;
   /// Opens `address` ("tcp:HOST:PORT", "serial:DEVICE[@BAUD]", ...) with the parameters
-  /// `choice` names; does not connect yet. A bad parameter file or an unknown model is an
-  /// error with bad_address set (exit 2), before the robot is touched.
-  std::function<OpenedRobot(const std::string& address, const RobotChoice& choice)> open_robot;
+  /// `choice` names; does not connect yet. A malformed address, a bad parameter file or an
+  /// unknown model is a Failure::bad_input (exit 2), before the robot is touched.
+  std::function<hal::Result<RobotHandle>(const std::string& address, const RobotChoice& choice)> open_robot;
   /// The body, sonar ring and limits of a model of the robot table ("p2dx", ...), or nothing.
   std::function<std::optional<core::RobotDescription>(const std::string& model)> robot_model;
   /// Builds a simulated robot in `world` (lethal cells are obstacles) at `start`, its sonar
@@ -162,12 +150,14 @@ struct Platform {
   /// Sleeps on the platform's clock (the tool's loops pace themselves with it).
   std::function<void(hal::Micros)> sleep;
   /// Starts a bridge between two link endpoints (`fastnav bridge`). Null if unavailable.
-  std::function<OpenedBridge(const BridgeRequest& request)> open_bridge;
+  /// A malformed endpoint is a Failure::bad_input.
+  std::function<hal::Result<std::unique_ptr<BridgeSession>>(const BridgeRequest& request)> open_bridge;
   /// Opens a telemetry reader on `address` (`fastnav telemetry`). Null if unavailable.
-  std::function<OpenedTelemetry(const std::string& address)> open_telemetry;
+  std::function<hal::Result<std::unique_ptr<TelemetrySource>>(const std::string& address)> open_telemetry;
   /// Opens a telemetry output on an endpoint (`fastnav run --telemetry`); it sends in the
-  /// background from then on. Null if unavailable.
-  std::function<OpenedTelemetrySink(const TelemetrySinkRequest& request)> open_telemetry_sink;
+  /// background from then on. Null if unavailable. A malformed endpoint is a Failure::bad_input.
+  std::function<hal::Result<std::unique_ptr<hal::TelemetrySink>>(const TelemetrySinkRequest& request)>
+      open_telemetry_sink;
   /// Whether stderr is a terminal (progress bars are drawn only there). Unset: it is not.
   std::function<bool()> stderr_is_terminal;
 };

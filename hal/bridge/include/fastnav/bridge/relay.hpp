@@ -14,7 +14,7 @@
 // across a reconnect). Otherwise the relay stops with failure() naming the endpoint and the
 // reason. An endpoint that `wait_at_start` is not opened by start(): its thread opens it the
 // same way, so the relay runs before its peers are up. Each state change (waiting, up, lost)
-// is logged once, not every retry; an error that is `permanent` ends the relay.
+// is logged once, not every retry; an error that is Failure::permanent ends the relay.
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -25,6 +25,7 @@
 #include <thread>
 
 #include "fastnav/hal/byte_stream.hpp"
+#include "fastnav/hal/result.hpp"
 #include "fastnav/hal/time.hpp"
 
 namespace fastnav::bridge {
@@ -39,12 +40,22 @@ struct LinkStats {
   std::uint64_t error_frames = 0;
 };
 
-struct OpenedStream {
-  std::unique_ptr<hal::ByteStream> stream;  ///< null: not opened (see error)
-  std::string error;                        ///< why not; empty for "no client yet"
-  std::function<LinkStats()> stats;         ///< optional; valid while `stream` lives
-  bool permanent = false;                   ///< retrying cannot help (a bad baud, no AF_CAN): the relay fails
+/// A stream an endpoint opened, with the counters of the framed link under it.
+struct LinkStream {
+  std::unique_ptr<hal::ByteStream> stream;  ///< never null in an open that succeeded
+  std::function<LinkStats()> stats;         ///< a CAN link's counters, valid while `stream` lives; empty: none
 };
+/// Opening an endpoint: its stream, or why not. Failure::permanent: retrying cannot help (a bad
+/// baud, no AF_CAN), the relay fails; Failure::timed_out: a listener had no client yet (no error).
+using StreamResult = hal::Result<LinkStream>;
+
+/// A stream with no link under it (serial, TCP, pty) as an endpoint's open; a failure keeps
+/// its message and kind.
+template <class Stream>
+StreamResult plain_stream(hal::Result<std::unique_ptr<Stream>> opened) {
+  if (!opened) return StreamResult::failure(std::move(opened.error), opened.kind);
+  return StreamResult::success({std::move(*opened.value), {}});
+}
 
 /// Where an endpoint is: opened (up), not (yet or again) opened and retrying (waiting), or a
 /// listener without a client (listening).
@@ -54,7 +65,7 @@ const char* to_string(EndpointState s) noexcept;
 struct RelayEndpoint {
   std::string name;  ///< the address as given, for messages
   /// Opens (again), waiting at most `timeout_us` (a listener: for a client).
-  std::function<OpenedStream(hal::Micros timeout_us)> open;
+  std::function<StreamResult(hal::Micros timeout_us)> open;
   bool reopen = false;    ///< after it closes: open again, else the relay fails
   bool listener = false;  ///< it waits for a client: not opened at start(), no client is no error
   bool wait_at_start = false;  ///< not opened by start(): its thread opens it, retrying until it can

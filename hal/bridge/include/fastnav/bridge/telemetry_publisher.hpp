@@ -26,7 +26,7 @@ namespace fastnav::bridge {
 
 struct TelemetryOutput {
   std::unique_ptr<hal::CanBus> bus;                           ///< either this,
-  std::function<OpenedStream(hal::Micros timeout_us)> accept;  ///< or a listener's next client
+  std::function<StreamResult(hal::Micros timeout_us)> accept;  ///< or a listener's next client
   std::uint32_t base_id = kDefaultTelemetryId;
   bool extended = false;
   /// Send only the records given to publish() (a controller's), none before the first.
