@@ -13,4 +13,4 @@ fastnav_add_module(render
 
 fastnav_add_tests(render_tests PREFIX "render: "
   SOURCES tests/test_write_png.cpp
-  DEPENDS fastnav::render PNG::PNG)
+  DEPENDS fastnav::render fastnav::pioneer_protocol PNG::PNG)

@@ -22,4 +22,4 @@ fastnav_add_tests(scenarios_tests PREFIX "scenarios: "
     tests/test_office_1000.cpp
     tests/test_make_scenario.cpp
   INCLUDES tests
-  DEPENDS fastnav::scenarios)
+  DEPENDS fastnav::scenarios fastnav::pioneer_protocol)

@@ -48,6 +48,7 @@ int main(int argc, char** argv) {
   fastnav::cli::Platform platform = fastnav::linux_board::platform();
   fastnav::linux_board::add_bridge_tools(platform);
   platform.open_simulator = open_simulator;
+  platform.simulated_robot = fastnav::host_sim::SimulatedBaseOptions{}.model.robot;  // the model InProcessRobot runs
   fastnav::cli::Tool tool("fastnav", "fastnav: fast A* navigation for a Pioneer 2DX-class robot", std::move(platform));
   tool.add_host_commands();
   tool.add_robot_commands();

@@ -5,11 +5,11 @@
 
 #include "fastnav/core/geometry.hpp"
 #include "fastnav/pioneer/robot_table.hpp"
+#include "fastnav_test/p2dx_body.hpp"
 
 namespace fastnav::core::test {
 
 inline std::span<const SonarMount> front_ring() { return pioneer::pioneer_2dx().robot.sonars.mounts().first(8); }
-/// The 2DX's body (radius 0.25 m, width 0.425 m), from the same table.
-inline const RobotBody& p2dx_body() { return pioneer::pioneer_2dx().robot.body; }
+using fastnav::test::p2dx_body;
 
 }  // namespace fastnav::core::test

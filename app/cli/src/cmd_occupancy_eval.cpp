@@ -73,7 +73,14 @@ int occupancy_eval_command(const OccupancyEvalArgs& args, const Platform& platfo
     return 2;
   }
   const Route w = make_route(args.world);
-  scenarios::Scenario scenario = args.world == "office" ? scenarios::two_room_office() : scenarios::paper_room(2);
+  // The 2DX's front ring (numbers 0..7 of its model) senses; the scenario is built for its body.
+  const std::optional<core::RobotDescription> p2dx = platform.robot_model ? platform.robot_model("p2dx") : std::nullopt;
+  if (!p2dx || p2dx->sonars.count < 8) {
+    std::fprintf(stderr, "fastnav occupancy-eval: this build has no Pioneer 2DX model\n");
+    return 2;
+  }
+  scenarios::Scenario scenario =
+      args.world == "office" ? scenarios::two_room_office(p2dx->body) : scenarios::paper_room(2, p2dx->body);
   const core::GridFrame frame = scenario.frame;
   scenarios::MapGrid* truth = scenario.world.get();
   const scenarios::KnownMap* known = scenario.known.get();
@@ -87,12 +94,6 @@ int occupancy_eval_command(const OccupancyEvalArgs& args, const Platform& platfo
   core::Random rng(args.seed);
   std::vector<double> micros;
 
-  // The 2DX's front ring (numbers 0..7 of its model).
-  const std::optional<core::RobotDescription> p2dx = platform.robot_model ? platform.robot_model("p2dx") : std::nullopt;
-  if (!p2dx || p2dx->sonars.count < 8) {
-    std::fprintf(stderr, "fastnav occupancy-eval: this build has no Pioneer 2DX model\n");
-    return 2;
-  }
   if (costmap->reset(known->view(), frame, core::CostmapParams::for_body(p2dx->body)) != core::CostmapStatus::ok) return 2;
   const core::SonarRing& ring = p2dx->sonars;
   auto sweep = [&](const core::Pose2& robot) {

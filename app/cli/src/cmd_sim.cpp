@@ -75,6 +75,11 @@ int sim_command(const SimArgs& a, const Platform& platform) {
     std::fprintf(stderr, "fastnav sim: %s\n", error.c_str());
     return 2;
   }
+  if (!platform.simulated_robot) {
+    std::fprintf(stderr, "fastnav sim: this build has no simulator\n");
+    return 1;
+  }
+  const core::RobotBody& body = platform.simulated_robot->body;  // the scenarios are built for it
 
   if (a.table) {
     // The paper's Table 3: both modes, one and two unknown obstacles, in the paper's room.
@@ -96,7 +101,7 @@ int sim_command(const SimArgs& a, const Platform& platform) {
       ++index;
       nav::Profile p = *nav::named_profile(r.mode);
       (void)apply_profile_overrides(p, a.config, a.set);  // checked above on the default profile
-      const scenarios::Scenario s = scenarios::paper_room(r.obstacles);
+      const scenarios::Scenario s = scenarios::paper_room(r.obstacles, body);
       std::unique_ptr<nav::Navigator> kept;
       const SimOutcome o = run_scenario(platform, s, SimRunOptions{p, a.seed, a.trace}, &kept);
       all_arrived = all_arrived && o.arrived;
@@ -128,7 +133,7 @@ int sim_command(const SimArgs& a, const Platform& platform) {
     std::uint32_t arrived = 0, unreachable_reported = 0, unreachable_true = 0, collisions = 0, wrong = 0;
     std::vector<double> replan_us, cycle_us;
     for (std::uint64_t seed = a.seed_from; seed <= a.seed_to; ++seed) {
-      const scenarios::Scenario s = docked ? scenarios::docked_scenario(seed) : scenarios::random_scenario(seed);
+      const scenarios::Scenario s = docked ? scenarios::docked_scenario(seed, body) : scenarios::random_scenario(seed, body);
       std::unique_ptr<nav::Navigator> kept;
       const SimOutcome o = run_scenario(platform, s, SimRunOptions{*profile, seed, a.trace}, &kept);
       if (!a.png.empty() && seed == a.seed_to) {  // the picture shows the last run
@@ -178,7 +183,7 @@ int sim_command(const SimArgs& a, const Platform& platform) {
     return wrong == 0 ? 0 : 1;
   }
 
-  auto made = scenarios::make_scenario(a.scenario, a.obstacles, a.seed);
+  auto made = scenarios::make_scenario(a.scenario, a.obstacles, a.seed, body);
   if (!made.ok()) {
     std::fprintf(stderr, "fastnav sim: %s\n", made.error.c_str());
     return 2;

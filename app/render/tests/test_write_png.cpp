@@ -9,6 +9,7 @@
 
 #include "fastnav/render/palette.hpp"
 #include "fastnav/render/run_picture.hpp"
+#include "fastnav_test/p2dx_body.hpp"
 
 using namespace fastnav;
 
@@ -45,7 +46,7 @@ std::string temp_path(const char* name) {
 }  // namespace
 
 TEST_CASE("a paper-room run is written as a PNG of the right size and colours") {
-  const scenarios::Scenario s = scenarios::paper_room(2);
+  const scenarios::Scenario s = scenarios::paper_room(2, test::p2dx_body());
   render::RunPicture picture;
   picture.scenario = &s;
   picture.scale = 4;
@@ -77,7 +78,7 @@ TEST_CASE("a paper-room run is written as a PNG of the right size and colours") 
 }
 
 TEST_CASE("sensed occupied cells are orange") {
-  const scenarios::Scenario s = scenarios::paper_room(0);
+  const scenarios::Scenario s = scenarios::paper_room(0, test::p2dx_body());
   auto occupancy = std::make_unique<core::OccupancyGrid<60, 80>>();
   REQUIRE(occupancy->reset(60, 80));
   // A reading from the middle of the room toward +x marks cells near 2 m ahead.
@@ -106,7 +107,7 @@ TEST_CASE("sensed occupied cells are orange") {
 }
 
 TEST_CASE("an unwritable path or a bad picture is an error, not a crash") {
-  const scenarios::Scenario s = scenarios::paper_room(1);
+  const scenarios::Scenario s = scenarios::paper_room(1, test::p2dx_body());
   render::RunPicture picture;
   picture.scenario = &s;
   const std::string error = render::write_png("/nonexistent-dir/fastnav/run.png", picture);

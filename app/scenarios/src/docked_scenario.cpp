@@ -52,7 +52,7 @@ bool solid_wall(const KnownMap& known, const core::Vec2& at, const core::Vec2& n
 
 }  // namespace
 
-Scenario docked_scenario(std::uint64_t seed) {
+Scenario docked_scenario(std::uint64_t seed, const core::RobotBody& body) {
   detail::Draw d{core::Random(seed ^ 0x646F636B6564ULL)};  // a stream apart from random_scenario's
   const bool walled_off = seed % 5 == 0;
   detail::Plan p = seed % 2 == 1 ? detail::room_plan(d, walled_off) : detail::office_plan(d, walled_off);
@@ -64,7 +64,7 @@ Scenario docked_scenario(std::uint64_t seed) {
   // The start: a solid stretch of one of the start region's walls, the robot facing it.
   const std::unique_ptr<KnownMap> plain = detail::draw_known(l, frame);
   const detail::Region& r = p.start_region;
-  const float radius = kRobotRadiusM;
+  const float radius = body.radius_m;
   std::vector<Box> start_walls, start_boxes;  // known pocket sides; the truth's own
   bool placed = false;
   for (int attempt = 0; attempt < kStartAttempts && !placed; ++attempt) {
@@ -118,8 +118,8 @@ Scenario docked_scenario(std::uint64_t seed) {
   detail::Truth truth = detail::truth_of(*known, l.unknown, frame);
   l.goal = detail::draw_point(d, truth, p.goal_region, &l.start.position);
   TruthPlanner planner;
-  detail::add_boxes(d, p, truth, planner, known->width(), known->height(), radius + 0.5F);
-  return detail::assemble(std::move(l), planner);
+  detail::add_boxes(d, p, truth, planner, known->width(), known->height(), body, radius + 0.5F);
+  return detail::assemble(std::move(l), planner, body);
 }
 
 }  // namespace fastnav::scenarios

@@ -5,7 +5,7 @@
 
 namespace fastnav::scenarios {
 
-Scenario paper_room(int obstacles) {
+Scenario paper_room(int obstacles, const core::RobotBody& body) {
   detail::Layout l;
   const int n = std::clamp(obstacles, 0, 2);
   l.name = "paper-room";
@@ -17,10 +17,10 @@ Scenario paper_room(int obstacles) {
   l.start = core::Pose2{core::Vec2{1.0F, 1.0F}, core::deg_to_rad(90.0F)};
   l.goal = core::Vec2{5.0F, 7.0F};
   TruthPlanner planner;
-  return detail::assemble(std::move(l), planner);
+  return detail::assemble(std::move(l), planner, body);
 }
 
-Scenario two_room_office() {
+Scenario two_room_office(const core::RobotBody& body) {
   detail::Layout l;
   l.name = "two-room-office";
   l.width_m = 16.0F;
@@ -31,7 +31,7 @@ Scenario two_room_office() {
   l.start = core::Pose2{core::Vec2{1.2F, 1.2F}, 0.0F};
   l.goal = core::Vec2{14.5F, 8.8F};
   TruthPlanner planner;
-  return detail::assemble(std::move(l), planner);
+  return detail::assemble(std::move(l), planner, body);
 }
 
 }  // namespace fastnav::scenarios

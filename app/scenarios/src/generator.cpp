@@ -155,13 +155,13 @@ Box draw_box(Draw& d, const core::Vec2& start, const core::Vec2& goal, std::int3
 
 
 void add_boxes(Draw& d, Plan& p, Truth& truth, TruthPlanner& planner, std::int32_t width, std::int32_t height,
-               float start_box_clearance_m) {
+               const core::RobotBody& body, float start_box_clearance_m) {
   Layout& l = p.layout;
   const core::GridFrame frame = frame_10cm();
   // A start or goal may stand nearer a wall than kPassableRadiusM: the margin is asked for
   // everywhere else. Should the known layout itself not allow it, boxes only must not cut the way.
   auto keeps_margin = [&] {
-    return planner.plan_with_margin(truth.view(), frame, l.start.position, l.goal, kRobotRadiusM, kPassableRadiusM,
+    return planner.plan_with_margin(truth.view(), frame, l.start.position, l.goal, body.radius_m, kPassableRadiusM,
                                     kNearEndpointM).reachable;
   };
   const bool margin_possible = keeps_margin();
@@ -174,11 +174,12 @@ void add_boxes(Draw& d, Plan& p, Truth& truth, TruthPlanner& planner, std::int32
                                                           : truth.disc_free(l.start.position, kClearanceM);
     const bool clear = start_clear && truth.disc_free(l.goal, kClearanceM);
     // Only a walled-off goal may be unreachable: elsewhere a box must not cut the way, nor
-    // narrow it below what sonars can map as passable (a robot of 0.25 m radius in a gap the
+    // narrow it below what sonars can map as passable (a 2DX, 0.25 m radius, in a gap the
     // sonar cones cannot resolve is a coin toss, not a test): the way stays open for a disc
     // of kPassableRadiusM.
     const bool keeps_way = p.walled_off || (margin_possible ? keeps_margin()
-                                                            : planner.plan(truth.view(), frame, l.start.position, l.goal).reachable);
+                                                            : planner.plan(truth.view(), frame, l.start.position, l.goal,
+                                                                           body.radius_m).reachable);
     if (clear && keeps_way) {
       l.unknown.push_back(b);
     } else {

@@ -61,10 +61,11 @@ Box draw_box(Draw& d, const core::Vec2& start, const core::Vec2& goal, std::int3
 
 /// Draws up to 2-6 unknown boxes into `l.unknown` (painting them into `truth`) that keep the
 /// start and goal clear and, unless the goal is walled off, keep the way open for a disc of
-/// kPassableRadiusM except within kNearEndpointM of the start and goal. Clear: kClearanceM of
+/// kPassableRadiusM except within kNearEndpointM of the start and goal, where the robot's
+/// own (`body`'s radius) is enough. Clear: kClearanceM of
 /// free truth round both; with `start_box_clearance_m` > 0 the start (which may stand by a
 /// wall) only needs each box that far away.
 void add_boxes(Draw& d, Plan& p, Truth& truth, TruthPlanner& planner, std::int32_t width, std::int32_t height,
-               float start_box_clearance_m = 0.0F);
+               const core::RobotBody& body, float start_box_clearance_m = 0.0F);
 
 }  // namespace fastnav::scenarios::detail

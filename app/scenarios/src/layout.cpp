@@ -15,7 +15,7 @@ Truth truth_of(const KnownMap& known, const std::vector<Box>& boxes, const core:
   return Truth{std::move(truth), frame};
 }
 
-Scenario assemble(Layout layout, TruthPlanner& planner) {
+Scenario assemble(Layout layout, TruthPlanner& planner, const core::RobotBody& body) {
   Scenario s;
   s.frame = frame_10cm();
   s.name = std::move(layout.name);
@@ -24,7 +24,7 @@ Scenario assemble(Layout layout, TruthPlanner& planner) {
   s.start = layout.start;
   s.goal = layout.goal;
   s.unknown_obstacles = std::move(layout.unknown);
-  const TruthPath truth = planner.plan(s.world->view(), s.frame, s.start.position, s.goal);
+  const TruthPath truth = planner.plan(s.world->view(), s.frame, s.start.position, s.goal, body.radius_m);
   s.goal_reachable_in_truth = truth.reachable;
   s.truth_path_length_m = truth.length_m;
   return s;

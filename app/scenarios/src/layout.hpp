@@ -39,7 +39,7 @@ struct Truth {
 /// A copy of `known` with `boxes` painted lethal. O(cells).
 Truth truth_of(const KnownMap& known, const std::vector<Box>& boxes, const core::GridFrame& frame);
 
-/// Grids and the truth check for a layout.
-Scenario assemble(Layout layout, TruthPlanner& planner);
+/// Grids and the truth check for a layout, for a robot of `body`.
+Scenario assemble(Layout layout, TruthPlanner& planner, const core::RobotBody& body);
 
 }  // namespace fastnav::scenarios::detail

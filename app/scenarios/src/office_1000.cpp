@@ -21,7 +21,7 @@ bool in_north_south_corridor(float x) {
 }
 }  // namespace
 
-Scenario office_1000() {
+Scenario office_1000(const core::RobotBody& body) {
   detail::Layout l;
   l.name = "office-1000";
   l.width_m = kSide;
@@ -61,7 +61,7 @@ Scenario office_1000() {
   l.start = core::Pose2{core::Vec2{2.5F, 2.5F}, core::deg_to_rad(90.0F)};
   l.goal = core::Vec2{97.5F, 97.5F};
   TruthPlanner planner;
-  return detail::assemble(std::move(l), planner);
+  return detail::assemble(std::move(l), planner, body);
 }
 
 }  // namespace fastnav::scenarios

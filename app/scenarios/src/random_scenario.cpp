@@ -3,7 +3,7 @@
 
 namespace fastnav::scenarios {
 
-Scenario random_scenario(std::uint64_t seed) {
+Scenario random_scenario(std::uint64_t seed, const core::RobotBody& body) {
   detail::Draw d{core::Random(seed)};
   const bool walled_off = seed % 5 == 0;
   detail::Plan p = seed % 2 == 1 ? detail::room_plan(d, walled_off) : detail::office_plan(d, walled_off);
@@ -19,8 +19,8 @@ Scenario random_scenario(std::uint64_t seed) {
   l.goal = detail::draw_point(d, truth, p.goal_region, &l.start.position);
 
   TruthPlanner planner;
-  detail::add_boxes(d, p, truth, planner, known->width(), known->height());
-  return detail::assemble(std::move(l), planner);
+  detail::add_boxes(d, p, truth, planner, known->width(), known->height(), body);
+  return detail::assemble(std::move(l), planner, body);
 }
 
 }  // namespace fastnav::scenarios

@@ -10,7 +10,7 @@
 namespace fastnav::scenarios::test {
 
 inline bool bfs_reachable(const core::GridView& world, const core::GridFrame& frame, const core::Vec2& start,
-                          const core::Vec2& goal, double radius_m = 0.25) {
+                          const core::Vec2& goal, double radius_m) {
   const std::int32_t w = world.width, h = world.height;
   const double res = frame.resolution_m;
   const auto reach = static_cast<std::int32_t>(radius_m / res) + 1;

@@ -5,16 +5,21 @@
 
 #include "fastnav/core/disc_contact.hpp"
 #include "fastnav/scenarios/scenario.hpp"
+#include "fastnav_test/p2dx_body.hpp"
 #include "reference_bfs.hpp"
 
 using namespace fastnav;
+
+namespace {
+const core::RobotBody& kBody = test::p2dx_body();  // the simulated robot's: the 2DX
+}  // namespace
 
 namespace {
 /// How far the robot's disc edge is from the nearest lethal cell straight ahead (metres).
 float gap_ahead(const scenarios::Scenario& s) {
   const core::Vec2 dir = core::direction(s.start.heading);
   for (float d = 0.0F; d < 1.0F; d += 0.005F) {
-    const core::Vec2 p = s.start.position + (0.25F + d) * dir;
+    const core::Vec2 p = s.start.position + (kBody.radius_m + d) * dir;
     if (s.world->view().at(s.frame.cell_of(p)) == core::cost::lethal) return d;
   }
   return 1e9F;
@@ -24,7 +29,7 @@ float gap_ahead(const scenarios::Scenario& s) {
 bool something_beside(const scenarios::Scenario& s, float r) {
   const core::Vec2 left = core::direction(s.start.heading + core::kPi / 2.0F);
   for (const float sign : {1.0F, -1.0F})
-    for (float d = 0.25F; d <= 0.25F + r; d += 0.02F)
+    for (float d = kBody.radius_m; d <= kBody.radius_m + r; d += 0.02F)
       if (s.world->view().at(s.frame.cell_of(s.start.position + sign * d * left)) == core::cost::lethal) return true;
   return false;
 }
@@ -34,7 +39,7 @@ TEST_CASE("docked: the start faces a wall 0.05-0.30 m away, in every kind of doc
   int pockets = 0, boxes_beside = 0;
   for (std::uint64_t seed = 1; seed <= 40; ++seed) {
     CAPTURE(seed);
-    const scenarios::Scenario s = scenarios::docked_scenario(seed);
+    const scenarios::Scenario s = scenarios::docked_scenario(seed, kBody);
     CHECK(s.name == "docked");
     CHECK(core::disc_free(s.world->view(), s.frame, s.start.position, 0.27F));  // the robot stands clear
     const float gap = gap_ahead(s);
@@ -56,13 +61,13 @@ TEST_CASE("docked: the start faces a wall 0.05-0.30 m away, in every kind of doc
       for (const scenarios::Box& b : s.unknown_obstacles) {
         const float dx = std::max({b.x0 - s.start.position.x(), 0.0F, s.start.position.x() - b.x1});
         const float dy = std::max({b.y0 - s.start.position.y(), 0.0F, s.start.position.y() - b.y1});
-        nearest = std::min(nearest, std::sqrt(dx * dx + dy * dy) - 0.25F);
+        nearest = std::min(nearest, std::sqrt(dx * dx + dy * dy) - kBody.radius_m);
       }
       CHECK(nearest >= 0.05F - 0.005F);
       CHECK(nearest <= 0.15F + 0.005F);
       ++boxes_beside;
     }
-    const scenarios::Scenario again = scenarios::docked_scenario(seed);
+    const scenarios::Scenario again = scenarios::docked_scenario(seed, kBody);
     CHECK(again.start.position == s.start.position);
     CHECK(again.goal == s.goal);
     CHECK(scenarios::test::cells_differing(again.world->view(), s.world->view()) == 0);
@@ -72,8 +77,8 @@ TEST_CASE("docked: the start faces a wall 0.05-0.30 m away, in every kind of doc
 }
 
 TEST_CASE("docked: make_scenario knows it, and it differs from random for the same seed") {
-  const auto made = scenarios::make_scenario("docked", 0, 7);
+  const auto made = scenarios::make_scenario("docked", 0, 7, kBody);
   REQUIRE(made.ok());
   CHECK(made.scenario->name == "docked");
-  CHECK(made.scenario->start.position != scenarios::random_scenario(7).start.position);
+  CHECK(made.scenario->start.position != scenarios::random_scenario(7, kBody).start.position);
 }

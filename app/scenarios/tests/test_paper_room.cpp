@@ -1,9 +1,14 @@
 #include <catch2/catch.hpp>
 
 #include "fastnav/scenarios/scenario.hpp"
+#include "fastnav_test/p2dx_body.hpp"
 #include "reference_bfs.hpp"
 
 using namespace fastnav;
+
+namespace {
+const core::RobotBody& kBody = test::p2dx_body();  // the simulated robot's: the 2DX
+}  // namespace
 using scenarios::Box;
 
 namespace {
@@ -23,7 +28,7 @@ float entry(const core::Vec2& a, const core::Vec2& b, const Box& box) {
 }  // namespace
 
 TEST_CASE("paper room: 60 x 80 cells of 10 cm, walled all round, free inside") {
-  const scenarios::Scenario s = scenarios::paper_room(2);
+  const scenarios::Scenario s = scenarios::paper_room(2, kBody);
   REQUIRE(s.known != nullptr);
   CHECK(s.name == "paper-room");
   CHECK(s.known->width() == 60);
@@ -47,7 +52,7 @@ TEST_CASE("paper room: 60 x 80 cells of 10 cm, walled all round, free inside") {
 }
 
 TEST_CASE("paper room: start R, goal D and heading as in the paper") {
-  const scenarios::Scenario s = scenarios::paper_room(0);
+  const scenarios::Scenario s = scenarios::paper_room(0, kBody);
   CHECK(s.start.position.x() == Approx(1.0F));
   CHECK(s.start.position.y() == Approx(1.0F));
   CHECK(s.start.heading == Approx(core::kPi / 2.0F));
@@ -56,7 +61,7 @@ TEST_CASE("paper room: start R, goal D and heading as in the paper") {
 }
 
 TEST_CASE("paper room: O1 and O2 are in the world and not in the known map") {
-  const scenarios::Scenario s = scenarios::paper_room(2);
+  const scenarios::Scenario s = scenarios::paper_room(2, kBody);
   REQUIRE(s.unknown_obstacles.size() == 2);
   CHECK(s.unknown_obstacles[0] == Box{2.2F, 3.0F, 2.8F, 3.6F});
   CHECK(s.unknown_obstacles[1] == Box{3.3F, 4.6F, 3.9F, 5.2F});
@@ -75,15 +80,15 @@ TEST_CASE("paper room: O1 and O2 are in the world and not in the known map") {
   CHECK(s.world->view().at({21, 30}) == core::cost::free_space);
   CHECK(s.world->view().at({28, 36}) == core::cost::free_space);
 
-  const scenarios::Scenario one = scenarios::paper_room(1);
+  const scenarios::Scenario one = scenarios::paper_room(1, kBody);
   REQUIRE(one.unknown_obstacles.size() == 1);
   CHECK(scenarios::test::cells_differing(one.world->view(), one.known->view()) == 36);
   CHECK(one.world->view().at({35, 48}) == core::cost::free_space);
-  CHECK(scenarios::paper_room(0).unknown_obstacles.empty());
+  CHECK(scenarios::paper_room(0, kBody).unknown_obstacles.empty());
 }
 
 TEST_CASE("paper room: the straight line R->D crosses O1 and then O2") {
-  const scenarios::Scenario s = scenarios::paper_room(2);
+  const scenarios::Scenario s = scenarios::paper_room(2, kBody);
   const float t1 = entry(s.start.position, s.goal, s.unknown_obstacles[0]);
   const float t2 = entry(s.start.position, s.goal, s.unknown_obstacles[1]);
   CHECK(t1 > 0.0F);
@@ -93,9 +98,9 @@ TEST_CASE("paper room: the straight line R->D crosses O1 and then O2") {
 TEST_CASE("paper room: D is reachable in the truth with 0, 1 and 2 obstacles") {
   for (int n = 0; n <= 2; ++n) {
     CAPTURE(n);
-    const scenarios::Scenario s = scenarios::paper_room(n);
+    const scenarios::Scenario s = scenarios::paper_room(n, kBody);
     CHECK(s.goal_reachable_in_truth);
-    CHECK(scenarios::test::bfs_reachable(s.world->view(), s.frame, s.start.position, s.goal));
+    CHECK(scenarios::test::bfs_reachable(s.world->view(), s.frame, s.start.position, s.goal, kBody.radius_m));
     // On the 8-connected grid the free room's shortest path is the octile distance from cell
     // (10, 10) to (50, 70): 4 * sqrt(2) + 2 = 7.66 m; the boxes add a little detour.
     CHECK(s.truth_path_length_m >= 7.65);
@@ -104,6 +109,6 @@ TEST_CASE("paper room: D is reachable in the truth with 0, 1 and 2 obstacles") {
 }
 
 TEST_CASE("paper room: obstacle counts outside 0..2 are clamped") {
-  CHECK(scenarios::paper_room(-3).unknown_obstacles.empty());
-  CHECK(scenarios::paper_room(7).unknown_obstacles.size() == 2);
+  CHECK(scenarios::paper_room(-3, kBody).unknown_obstacles.empty());
+  CHECK(scenarios::paper_room(7, kBody).unknown_obstacles.size() == 2);
 }

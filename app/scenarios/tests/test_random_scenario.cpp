@@ -2,9 +2,14 @@
 
 #include "fastnav/core/disc_contact.hpp"
 #include "fastnav/scenarios/scenario.hpp"
+#include "fastnav_test/p2dx_body.hpp"
 #include "reference_bfs.hpp"
 
 using namespace fastnav;
+
+namespace {
+const core::RobotBody& kBody = test::p2dx_body();  // the simulated robot's: the 2DX
+}  // namespace
 
 namespace {
 constexpr std::uint64_t kSeeds = 50;
@@ -24,7 +29,7 @@ bool boxes_in_world_only(const scenarios::Scenario& s) {
 TEST_CASE("random: the same seed gives the same scenario, another seed another one") {
   for (std::uint64_t seed : {1ULL, 2ULL, 5ULL, 10ULL, 12345ULL}) {
     CAPTURE(seed);
-    const scenarios::Scenario a = scenarios::random_scenario(seed), b = scenarios::random_scenario(seed);
+    const scenarios::Scenario a = scenarios::random_scenario(seed, kBody), b = scenarios::random_scenario(seed, kBody);
     REQUIRE(a.known->width() == b.known->width());
     REQUIRE(a.known->height() == b.known->height());
     CHECK(scenarios::test::cells_differing(a.known->view(), b.known->view()) == 0);
@@ -35,14 +40,14 @@ TEST_CASE("random: the same seed gives the same scenario, another seed another o
     CHECK(a.unknown_obstacles == b.unknown_obstacles);
     CHECK(a.goal_reachable_in_truth == b.goal_reachable_in_truth);
   }
-  const scenarios::Scenario a = scenarios::random_scenario(3), b = scenarios::random_scenario(4);
+  const scenarios::Scenario a = scenarios::random_scenario(3, kBody), b = scenarios::random_scenario(4, kBody);
   CHECK((a.known->width() != b.known->width() || a.known->height() != b.known->height() || a.goal != b.goal));
 }
 
 TEST_CASE("random: 50 seeds give sound scenarios") {
   for (std::uint64_t seed = 1; seed <= kSeeds; ++seed) {
     CAPTURE(seed);
-    const scenarios::Scenario s = scenarios::random_scenario(seed);
+    const scenarios::Scenario s = scenarios::random_scenario(seed, kBody);
     REQUIRE(s.known != nullptr);
     CHECK(s.name == "random");
     REQUIRE(s.world != nullptr);
@@ -75,12 +80,12 @@ TEST_CASE("random: reachability in the truth agrees with an independent BFS, and
   int reachable = 0, unreachable = 0;
   for (std::uint64_t seed = 1; seed <= kSeeds; ++seed) {
     CAPTURE(seed);
-    const scenarios::Scenario s = scenarios::random_scenario(seed);
-    const bool bfs = scenarios::test::bfs_reachable(s.world->view(), s.frame, s.start.position, s.goal);
+    const scenarios::Scenario s = scenarios::random_scenario(seed, kBody);
+    const bool bfs = scenarios::test::bfs_reachable(s.world->view(), s.frame, s.start.position, s.goal, kBody.radius_m);
     CHECK(s.goal_reachable_in_truth == bfs);
     // Only the seeds that wall the goal off may be unreachable; the known map always has a way.
     if (seed % 5 != 0) CHECK(s.goal_reachable_in_truth);
-    CHECK(scenarios::test::bfs_reachable(s.known->view(), s.frame, s.start.position, s.goal));
+    CHECK(scenarios::test::bfs_reachable(s.known->view(), s.frame, s.start.position, s.goal, kBody.radius_m));
     CHECK((s.truth_path_length_m > 0.0) == s.goal_reachable_in_truth);
     (s.goal_reachable_in_truth ? reachable : unreachable) += 1;
   }

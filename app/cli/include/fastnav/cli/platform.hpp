@@ -147,6 +147,9 @@ struct Platform {
   std::function<std::unique_ptr<SimulatedRobot>(const core::GridView& world, const core::GridFrame& frame,
                                                 const core::Pose2& start, std::uint64_t seed)>
       open_simulator;
+  /// The robot open_simulator simulates (its body, sonar ring and limits): the body scenarios
+  /// are built for. Unset if there is no simulator.
+  std::optional<core::RobotDescription> simulated_robot;
   /// Sleeps on the platform's clock (the tool's loops pace themselves with it).
   std::function<void(hal::Micros)> sleep;
   /// Starts a bridge between two link endpoints (`fastnav bridge`). Null if unavailable.

@@ -1,6 +1,7 @@
 #pragma once
 // Whether the goal can be reached in the ground truth, decided exactly: the fast A* on the
-// world inflated by the robot's radius. Host code: the planner's storage (~25 MB) is on the heap.
+// world inflated by the robot's radius (its body's, as the caller gives it). Host code: the
+// planner's storage (~25 MB) is on the heap.
 #include <cstdint>
 #include <memory>
 
@@ -9,9 +10,6 @@
 #include "fastnav/scenarios/box.hpp"
 
 namespace fastnav::scenarios {
-
-/// The Pioneer 2DX's radius as the planner sees it (DESIGN.md: 250 mm).
-inline constexpr float kRobotRadiusM = 0.25F;
 
 /// Writes into `out` (resized to `in`'s size) a grid where a cell is lethal when the centre of
 /// some lethal cell of `in` (or of a cell outside it: the outside counts as lethal) lies within
@@ -36,7 +34,7 @@ class TruthPlanner {
 
   /// O(cells * (r / res)^2) for the inflation plus one A* search.
   TruthPath plan(const core::GridView& world, const core::GridFrame& frame, const core::Vec2& start,
-                 const core::Vec2& goal, float radius_m = kRobotRadiusM);
+                 const core::Vec2& goal, float radius_m);
 
   /// Whether a disc of `margin_radius_m` gets through everywhere except within `near_m` of the
   /// start and the goal, where a disc of `radius_m` is enough (a start or goal may stand nearer
@@ -52,6 +50,6 @@ class TruthPlanner {
 
 /// One-shot form of TruthPlanner::plan (allocates and frees the storage).
 TruthPath plan_in_truth(const core::GridView& world, const core::GridFrame& frame, const core::Vec2& start,
-                        const core::Vec2& goal, float radius_m = kRobotRadiusM);
+                        const core::Vec2& goal, float radius_m);
 
 }  // namespace fastnav::scenarios
