@@ -3,16 +3,17 @@
 // hold the scenario's start and goal poses.
 #include <catch2/catch.hpp>
 
+#include "fastnav/pioneer/robot_table.hpp"
 #include "fastnav/scenarios/scenario.hpp"
-#include "fastnav_test/p2dx_body.hpp"
 #include "paper_room.hpp"
 
 using namespace fastnav;
 using namespace fastnav::cortex_m;
 
 TEST_CASE("paper room tables: the app's paper room, cell for cell", "[scenario]") {
-  const scenarios::Scenario known = scenarios::paper_room(0, fastnav::test::p2dx_body());
-  const scenarios::Scenario truth = scenarios::paper_room(2, fastnav::test::p2dx_body());
+  const core::RobotBody& body = pioneer::pioneer_2dx().robot.body;  // the image's robot
+  const scenarios::Scenario known = scenarios::paper_room(0, body);
+  const scenarios::Scenario truth = scenarios::paper_room(2, body);
   REQUIRE(known.known->width() == kRoomWidth);
   REQUIRE(known.known->height() == kRoomHeight);
   REQUIRE(truth.world->view().width == kRoomWidth);
