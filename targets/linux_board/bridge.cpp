@@ -45,7 +45,8 @@ hal::Result<bridge::RelayEndpoint> relay_endpoint(const std::string& text, const
   out.reopen = !exit_on_loss;
   out.wait_at_start = !exit_on_loss;
   if (const auto* s = std::get_if<bridge::SerialEndpoint>(&e)) {
-    if (!posix::is_supported_baud(s->baud)) return R::failure(posix::open_serial(s->device, s->baud).error);  // the port's own message, at once
+    if (!posix::is_supported_baud(s->baud))  // the port's own message, at once
+      return R::failure(posix::open_serial(s->device, s->baud).error);
     out.open = [d = s->device, b = s->baud](hal::Micros) {
       auto port = posix::open_serial(d, b);
       if (!port && serial_error_is_permanent(d)) port.kind = hal::Failure::permanent;
@@ -84,7 +85,8 @@ hal::Result<bridge::RelayEndpoint> relay_endpoint(const std::string& text, const
     };
   } else {
     if (exit_on_loss) {
-      if (auto probe = open_link_bus(e); !probe) return R::failure(probe.error);  // the bus's own message, before the relay starts
+      if (auto probe = open_link_bus(e); !probe)  // the bus's own message, before the relay starts
+        return R::failure(probe.error);
     } else if (std::holds_alternative<bridge::CanEndpoint>(e)) {
       if (auto can = posix::socketcan_available(); !can)  // no AF_CAN: waiting would not help
         return R::failure("can " + std::get<bridge::CanEndpoint>(e).interface + ": " + can.error);
@@ -259,7 +261,8 @@ hal::Result<std::unique_ptr<cli::TelemetrySource>> open_telemetry(const std::str
   if (!stream) return R::failure(stream.error);
   std::unique_ptr<hal::ByteStream> s = std::move(*stream.value);
   auto bus = std::make_unique<bridge::StreamCanBus>(*s);
-  return R::success(std::make_unique<HostTelemetrySource>(std::move(bus), std::move(s), bridge::kDefaultTelemetryId, false));
+  return R::success(
+      std::make_unique<HostTelemetrySource>(std::move(bus), std::move(s), bridge::kDefaultTelemetryId, false));
 }
 
 }  // namespace

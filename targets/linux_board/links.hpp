@@ -37,7 +37,8 @@ hal::Result<bridge::TelemetryOutput> make_telemetry_output(const std::string& te
 /// `--robot ADDRESS`: the Pioneer client over serial:, tcp:, can: or udpcan: (ISO-TP), with
 /// the parameters `choice` names. Does not connect yet. A malformed address, model or
 /// parameter file is a Failure::bad_input.
-hal::Result<cli::RobotHandle> open_pioneer(const std::string& text, const cli::RobotChoice& choice, const hal::Clock& clock);
+hal::Result<cli::RobotHandle> open_pioneer(const std::string& text, const cli::RobotChoice& choice,
+                                           const hal::Clock& clock);
 
 /// `run --telemetry`: the bridge's publisher as the controller's telemetry sink.
 hal::Result<std::unique_ptr<hal::TelemetrySink>> open_telemetry_sink(const cli::TelemetrySinkRequest& r,

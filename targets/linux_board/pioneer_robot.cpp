@@ -83,7 +83,8 @@ hal::Result<cli::RobotHandle> open_pioneer(const std::string& text, const cli::R
   if (is_can_address(text)) {
     auto parsed = bridge::parse_link_endpoint(text);
     if (!parsed) return R::failure(parsed.error, hal::Failure::bad_input);
-    if (!is_can_link(*parsed.value)) return R::failure("robot address '" + text + "': not a CAN address", hal::Failure::bad_input);
+    if (!is_can_link(*parsed.value))
+      return R::failure("robot address '" + text + "': not a CAN address", hal::Failure::bad_input);
     const bridge::LinkEndpoint where = *parsed.value;
     // A clear error now rather than five silent reconnects later.
     if (auto probe = open_link_bus(where); !probe) return R::failure(probe.error);

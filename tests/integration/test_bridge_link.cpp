@@ -127,7 +127,8 @@ TEST_CASE("bridge link: the bridge restarts, the client reports the fault and re
   bridge::RelayEndpoint can;
   can.name = "can";
   can.open = [&](hal::Micros) {
-    return bridge::StreamResult::success({std::make_unique<bridge::CanByteStream>(*gateway_node, kClock, ids(0x601, 0x600)), {}});
+    auto s = std::make_unique<bridge::CanByteStream>(*gateway_node, kClock, ids(0x601, 0x600));
+    return bridge::StreamResult::success({std::move(s), {}});
   };
   bridge::RelayOptions ro;
   ro.reopen_interval_us = 200 * kMicrosPerMilli;

@@ -133,7 +133,8 @@ int sim_command(const SimArgs& a, const Platform& platform) {
     std::uint32_t arrived = 0, unreachable_reported = 0, unreachable_true = 0, collisions = 0, wrong = 0;
     std::vector<double> replan_us, cycle_us;
     for (std::uint64_t seed = a.seed_from; seed <= a.seed_to; ++seed) {
-      const scenarios::Scenario s = docked ? scenarios::docked_scenario(seed, body) : scenarios::random_scenario(seed, body);
+      const scenarios::Scenario s =
+          docked ? scenarios::docked_scenario(seed, body) : scenarios::random_scenario(seed, body);
       std::unique_ptr<nav::Navigator> kept;
       const SimOutcome o = run_scenario(platform, s, SimRunOptions{*profile, seed, a.trace}, &kept);
       if (!a.png.empty() && seed == a.seed_to) {  // the picture shows the last run

@@ -63,7 +63,8 @@ TEST_CASE("truth: a gap narrower than the robot is closed, a wider one open") {
     const std::unique_ptr<scenarios::MapGrid> w = scenarios::closed_room(4.0F, 3.0F, frame);
     for (std::int32_t y = 0; y < 30; ++y)
       if (y < 10 || y >= 10 + gap) w->set({20, y}, core::cost::lethal);
-    const scenarios::TruthPath p = scenarios::plan_in_truth(w->view(), frame, {0.55F, 1.5F}, {3.45F, 1.5F}, kBody.radius_m);
+    const scenarios::TruthPath p =
+        scenarios::plan_in_truth(w->view(), frame, {0.55F, 1.5F}, {3.45F, 1.5F}, kBody.radius_m);
     CHECK(p.reachable == open);
   }
 }
