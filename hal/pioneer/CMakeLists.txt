@@ -32,13 +32,16 @@ fastnav_add_tests(param_file_tests PREFIX "pioneer: " COUNT_ALLOCATIONS
   DEPENDS fastnav::pioneer_protocol)
 include(cmake/fuzz.cmake)  # tests/fuzz/fuzz_pioneer_packet.cpp, fuzz_param_file.cpp
 
-# The client backend: the session state machine (handshake, commands, keep-alive, watchdogs),
-# the SIP interpreter (odometry unwrap) and PioneerBase (hal::RobotBase with a service thread
-# and reconnects). Host code: it may use threads and the heap.
+# The client without a thread (threadless/): the session state machine (handshake, commands,
+# keep-alive, watchdogs) and TickedPioneerBase (hal::RobotBase driven by the caller's loop:
+# reconnects, health). The core's rules: a bare-metal image links it.
+add_subdirectory(threadless)
+
+# The host client: PioneerBase (TickedPioneerBase run by a service thread, links opened by a
+# std::function) and the command-line parameter choice. Host code: threads and the heap.
 find_package(Threads REQUIRED)
 fastnav_add_module(pioneer
   SOURCES
-    src/session.cpp
     src/param_choice.cpp
     src/pioneer_base.cpp
-  DEPENDS fastnav::pioneer_protocol fastnav::hal Threads::Threads)
+  DEPENDS fastnav::pioneer_threadless fastnav::pioneer_protocol fastnav::hal Threads::Threads)

@@ -21,3 +21,9 @@ set_tests_properties("core_rules: checker reports every planted violation by fil
 
 add_test(NAME "core_rules: checker passes look-alikes in comments, strings and names"
   COMMAND ${Python3_EXECUTABLE} ${_checker} ${_fixtures}/good)
+
+# The Pioneer client without a thread (issue 13): the firmware links it, so it obeys the core's
+# rules too (its tests, beside it, are host code).
+add_test(NAME "core_rules: the threadless Pioneer client is heap and exception free"
+  COMMAND ${Python3_EXECUTABLE} ${_checker} --exclude ${PROJECT_SOURCE_DIR}/hal/pioneer/threadless/tests
+          ${PROJECT_SOURCE_DIR}/hal/pioneer/threadless)

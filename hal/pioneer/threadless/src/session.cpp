@@ -117,74 +117,6 @@ PioneerSession::Reply PioneerSession::pump(hal::Micros wait_us) noexcept {
   return Reply::packet;  // bytes arrived (events may be pending in the reader)
 }
 
-PioneerSession::Reply PioneerSession::wait_packet(hal::Micros until_us) noexcept {
-  for (;;) {
-    for (ReadEvent e = reader_.next(); e != ReadEvent::none; e = reader_.next())
-      if (e == ReadEvent::packet) return Reply::packet;
-    const hal::Micros now = clock_.now_us();
-    reader_.expire(now);
-    if (now >= until_us) return Reply::none;
-    const Reply r = pump(until_us - now);
-    if (r == Reply::io_error) return r;
-  }
-}
-
-hal::BaseStatus PioneerSession::handshake(hal::Micros deadline_us) noexcept {
-  bool answered_wrongly = false;
-  for (int attempt = 0; attempt < config_.handshake_attempts; ++attempt) {
-    if (attempt > 0) ++stats_.handshake_restarts;
-    if (clock_.now_us() >= deadline_us) break;
-    link_.discard_input();
-    reader_.reset();
-    if (config_.send_modem_preamble) {
-      static constexpr std::uint8_t kPreamble[] = {'W', 'M', 'S', '2', '\r'};
-      if (!link_.write(kPreamble, config_.write_timeout_us).ok()) return hal::BaseStatus::io_error;
-    }
-    bool restart = false;
-    bool sent_close = false;
-    std::uint8_t sent_step = 0xFF;
-    hal::Micros until = 0;
-    for (std::uint8_t step = 0; step < 3 && !restart;) {
-      if (step != sent_step) {
-        if (send(encode_command(step)) == hal::BaseStatus::io_error) return hal::BaseStatus::io_error;
-        sent_step = step;
-        until = std::min(deadline_us, clock_.now_us() + config_.sync_step_timeout_us);
-      }
-      const Reply r = wait_packet(until);
-      if (r == Reply::io_error) return hal::BaseStatus::io_error;
-      if (r == Reply::none) {
-        restart = true;
-        break;
-      }
-      const auto p = reader_.packet();
-      if (step < 2 && p.size() == 1 && p[0] == step) {
-        ++step;
-        continue;
-      }
-      Identity id{};
-      if (step == 2 && decode_sync2_reply(p, id)) {
-        copy_text(id.name, identity_.name);
-        copy_text(id.robot_class, identity_.robot_class);
-        copy_text(id.subclass, identity_.subclass);
-        return hal::BaseStatus::ok;
-      }
-      if (!p.empty() && is_standard_sip(p[0])) {
-        // The robot is still open from an earlier client: close it once, then start over;
-        // SIPs already on their way after that are skipped, not taken as wrong answers.
-        if (sent_close) continue;
-        if (send(encode_command(Command::close, 1)) == hal::BaseStatus::io_error) return hal::BaseStatus::io_error;
-        sent_close = true;
-        step = 0;
-        sent_step = 0xFF;  // SYNC0 again, with a fresh step time-out
-        continue;
-      }
-      answered_wrongly = true;
-      restart = true;
-    }
-  }
-  return answered_wrongly ? hal::BaseStatus::handshake_failed : hal::BaseStatus::timeout;
-}
-
 void PioneerSession::continue_from(const PioneerSession& earlier) noexcept {
   interpreter_ = earlier.interpreter_;
   continue_odometry_ = true;
@@ -195,49 +127,180 @@ void PioneerSession::continue_from(const PioneerSession& earlier) noexcept {
 }
 
 hal::BaseStatus PioneerSession::open(hal::Micros timeout_us) noexcept {
-  const hal::Micros deadline = clock_.now_us() + timeout_us;
+  begin_open(timeout_us);
+  for (;;) {
+    const OpenProgress p = advance_open(std::max<hal::Micros>(open_deadline_us_ - clock_.now_us(), 0));
+    if (!p.pending) return p.status;
+  }
+}
+
+void PioneerSession::begin_open(hal::Micros timeout_us) noexcept {
+  open_deadline_us_ = clock_.now_us() + timeout_us;
   open_ = false;
   state_ = hal::RobotState{};
   identity_ = hal::RobotIdentity{};
   if (!continue_odometry_) interpreter_.reset();
-  const hal::BaseStatus hs = handshake(deadline);
-  if (hs != hal::BaseStatus::ok) return hs;
-  if (!choose_params()) return hal::BaseStatus::refused;
-  if (!continue_odometry_) config_size_ = 0;
-  update_description();
+  stage_ = OpenStage::sync;
+  open_status_ = hal::BaseStatus::timeout;
+  attempt_ = 0;
+  attempt_started_ = false;
+  answered_wrongly_ = false;
+}
+
+OpenProgress PioneerSession::finish_open(hal::BaseStatus status) noexcept {
+  stage_ = OpenStage::finished;
+  open_status_ = status;
+  open_ = status == hal::BaseStatus::ok;
+  if (!open_) motion_commanded_ = false;
+  return {false, status};
+}
+
+hal::BaseStatus PioneerSession::start_attempt() noexcept {
+  link_.discard_input();
+  reader_.reset();
+  if (config_.send_modem_preamble) {
+    static constexpr std::uint8_t kPreamble[] = {'W', 'M', 'S', '2', '\r'};
+    if (!link_.write(kPreamble, config_.write_timeout_us).ok()) return hal::BaseStatus::io_error;
+  }
+  sent_close_ = false;
+  sync_step_ = 0;
+  sent_step_ = 0xFF;
+  return hal::BaseStatus::ok;
+}
+
+hal::BaseStatus PioneerSession::send_open_commands() noexcept {
   // As ARIA: OPEN with argument 1 (the manuals list none; robots accept both), sonar, and a
   // CONFIG request: the reply carries the robot's own speed and acceleration settings.
   for (const Frame& f : {encode_command(Command::open, 1), encode_command(Command::sonar, config_.sonar_on ? 1 : 0),
                          encode_command(Command::config)}) {
     const hal::BaseStatus s = send(f);
-    if (s != hal::BaseStatus::ok) return s == hal::BaseStatus::timeout ? hal::BaseStatus::io_error : s;
+    if (s != hal::BaseStatus::ok) return s;
   }
-  open_ = true;  // so that handle_packet takes SIPs
-  motion_commanded_ = false;
-  last_command_us_ = clock_.now_us();
-  hal::Micros config_until = -1;  // set at the first SIP
-  // Until the first SIP, then until the CONFIG reply or its time-out (set at the first SIP).
-  while (state_.sequence == 0 || (config_size_ == 0 && clock_.now_us() < config_until)) {
-    const hal::Micros now = clock_.now_us();
-    if (state_.sequence == 0 && now >= deadline) {
-      open_ = false;
-      return hal::BaseStatus::timeout;
-    }
-    const Reply r = pump((state_.sequence == 0 ? deadline : config_until) - now);
-    if (r == Reply::io_error) {
-      open_ = false;
-      return hal::BaseStatus::io_error;
-    }
-    for (ReadEvent e = reader_.next(); e != ReadEvent::none; e = reader_.next())
-      if (e == ReadEvent::packet) handle_packet(reader_.packet());
-    if (state_.sequence != 0 && config_until < 0) config_until = std::min(deadline, clock_.now_us() + config_.config_timeout_us);
-  }
-  last_sip_us_ = clock_.now_us();
   return hal::BaseStatus::ok;
 }
 
+bool PioneerSession::sync_step(hal::Micros now, OpenProgress& done) noexcept {
+  const hal::BaseStatus gave_up = answered_wrongly_ ? hal::BaseStatus::handshake_failed : hal::BaseStatus::timeout;
+  if (!attempt_started_) {
+    if (attempt_ >= config_.handshake_attempts) {
+      done = finish_open(gave_up);
+      return true;
+    }
+    if (attempt_ > 0) ++stats_.handshake_restarts;
+    if (now >= open_deadline_us_) {
+      done = finish_open(gave_up);
+      return true;
+    }
+    if (start_attempt() != hal::BaseStatus::ok) {
+      done = finish_open(hal::BaseStatus::io_error);
+      return true;
+    }
+    attempt_started_ = true;
+  }
+  if (sync_step_ != sent_step_) {
+    if (send(encode_command(sync_step_)) == hal::BaseStatus::io_error) {
+      done = finish_open(hal::BaseStatus::io_error);
+      return true;
+    }
+    sent_step_ = sync_step_;
+    step_until_us_ = std::min(open_deadline_us_, clock_.now_us() + config_.sync_step_timeout_us);
+  }
+  bool got_packet = false;
+  for (ReadEvent e = reader_.next(); e != ReadEvent::none && !got_packet; e = reader_.next())
+    got_packet = e == ReadEvent::packet;
+  if (!got_packet) {
+    const hal::Micros t = clock_.now_us();
+    reader_.expire(t);
+    if (t < step_until_us_) return false;
+    ++attempt_;  // no reply within the step's time-out: the next attempt starts over
+    attempt_started_ = false;
+    return true;
+  }
+  const auto p = reader_.packet();
+  if (sync_step_ < 2 && p.size() == 1 && p[0] == sync_step_) {
+    ++sync_step_;
+    return true;
+  }
+  Identity id{};
+  if (sync_step_ == 2 && decode_sync2_reply(p, id)) {
+    copy_text(id.name, identity_.name);
+    copy_text(id.robot_class, identity_.robot_class);
+    copy_text(id.subclass, identity_.subclass);
+    if (!choose_params()) {
+      done = finish_open(hal::BaseStatus::refused);
+      return true;
+    }
+    if (!continue_odometry_) config_size_ = 0;
+    update_description();
+    const hal::BaseStatus s = send_open_commands();
+    if (s != hal::BaseStatus::ok) {
+      done = finish_open(s == hal::BaseStatus::timeout ? hal::BaseStatus::io_error : s);
+      return true;
+    }
+    motion_commanded_ = false;
+    last_command_us_ = clock_.now_us();
+    stage_ = OpenStage::first_sip;
+    return true;
+  }
+  if (!p.empty() && is_standard_sip(p[0])) {
+    // The robot is still open from an earlier client: close it once, then start over;
+    // SIPs already on their way after that are skipped, not taken as wrong answers.
+    if (sent_close_) return true;
+    if (send(encode_command(Command::close, 1)) == hal::BaseStatus::io_error) {
+      done = finish_open(hal::BaseStatus::io_error);
+      return true;
+    }
+    sent_close_ = true;
+    sync_step_ = 0;
+    sent_step_ = 0xFF;  // SYNC0 again, with a fresh step time-out
+    return true;
+  }
+  answered_wrongly_ = true;
+  ++attempt_;
+  attempt_started_ = false;
+  return true;
+}
+
+OpenProgress PioneerSession::advance_open(hal::Micros wait_us) noexcept {
+  if (stage_ == OpenStage::finished) return {false, open_status_};
+  if (stage_ == OpenStage::idle) return {false, hal::BaseStatus::not_connected};
+  const hal::Micros wait_until = clock_.now_us() + std::max<hal::Micros>(wait_us, 0);
+  bool pumped = false;
+  for (;;) {
+    const hal::Micros now = clock_.now_us();
+    hal::Micros stage_until = 0;  // when the stage's own time-out falls
+    if (stage_ == OpenStage::sync) {
+      OpenProgress done{};
+      if (sync_step(now, done)) {
+        if (!done.pending) return done;
+        continue;
+      }
+      stage_until = step_until_us_;
+    } else {
+      for (ReadEvent e = reader_.next(); e != ReadEvent::none; e = reader_.next())
+        if (e == ReadEvent::packet) handle_packet(reader_.packet());
+      if (stage_ == OpenStage::first_sip && state_.sequence != 0) {
+        stage_ = OpenStage::config_reply;
+        config_until_us_ = std::min(open_deadline_us_, now + config_.config_timeout_us);
+      }
+      if (stage_ == OpenStage::config_reply && (config_size_ != 0 || now >= config_until_us_)) {
+        last_sip_us_ = now;
+        return finish_open(hal::BaseStatus::ok);
+      }
+      if (stage_ == OpenStage::first_sip && now >= open_deadline_us_) return finish_open(hal::BaseStatus::timeout);
+      stage_until = stage_ == OpenStage::first_sip ? open_deadline_us_ : config_until_us_;
+    }
+    if (pumped && now >= wait_until) return {true, hal::BaseStatus::ok};
+    const Reply r = pump(std::min(stage_until, wait_until) - now);
+    pumped = true;
+    if (r == Reply::io_error) return finish_open(hal::BaseStatus::io_error);
+  }
+}
+
 void PioneerSession::handle_packet(std::span<const std::uint8_t> payload) noexcept {
-  if (!open_ || payload.empty()) return;
+  // SIPs count from OPEN on: during the handshake's last stages too.
+  const bool opening = stage_ == OpenStage::first_sip || stage_ == OpenStage::config_reply;
+  if ((!open_ && !opening) || payload.empty()) return;
   if (payload[0] == kConfigReply) {
     ConfigReply c;
     if (decode_config_reply(payload, c) == ConfigError::ok && payload.size() <= config_payload_.size()) {

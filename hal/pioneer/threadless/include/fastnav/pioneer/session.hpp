@@ -2,7 +2,9 @@
 // The client side of one Pioneer connection, as a protocol state machine over bytes: the
 // SYNC0/1/2 handshake with retries, OPEN, the commands, keep-alive PULSE, the controller-side
 // command watchdog and silent-robot detection. It does its own I/O on a hal::ByteStream but
-// keeps no thread: PioneerBase runs it from a service thread, tests run it directly.
+// keeps no thread and no heap: the handshake runs in steps that wait no longer than asked
+// (begin_open/advance_open), so a bare-metal loop can run it between its other work;
+// TickedPioneerBase builds the robot base on it, tests run it directly.
 #include <cstdint>
 #include <string_view>
 
@@ -55,6 +57,12 @@ struct SessionStats {
   std::uint32_t bad_configs = 0;     ///< CONFIG replies that did not decode
 };
 
+/// Where a handshake begun by begin_open() stands after advance_open().
+struct OpenProgress {
+  bool pending = true;                          ///< still under way: call advance_open() again
+  hal::BaseStatus status = hal::BaseStatus::ok;  ///< once finished: what open() returns
+};
+
 /// What service() saw.
 enum class ServiceEvent : std::uint8_t {
   idle,       ///< nothing new
@@ -71,7 +79,17 @@ class PioneerSession {
   /// handshake_attempts × 3 sync steps). ok, timeout (silent robot), handshake_failed (it
   /// answered wrongly every time), refused (a robot the table does not know: fault_reason()
   /// says which; nothing was sent after SYNC2), io_error (the transport failed).
+  /// Blocks on the stream up to `timeout_us`: begin_open() then advance_open() until done.
   hal::BaseStatus open(hal::Micros timeout_us) noexcept;
+  /// Starts the handshake open() does, without waiting: forgets the robot's state and
+  /// identity, sets the deadline `timeout_us` from now. Sends nothing yet. O(1).
+  void begin_open(hal::Micros timeout_us) noexcept;
+  /// Runs the handshake begun by begin_open(): reads what arrives within `wait_us` (0 polls
+  /// once), answers it, sends the next SYNC/OPEN/CONFIG, restarts an attempt whose step timed
+  /// out. Returns pending until it finishes with open()'s status; a finished handshake stays
+  /// finished (pending false, the same status) until begin_open(). O(bytes read + 1) plus the
+  /// sends, each bounded by SessionConfig::write_timeout_us; allocates nothing.
+  OpenProgress advance_open(hal::Micros wait_us) noexcept;
   /// Carries the odometry of an earlier session with the same robot into this one (after a
   /// reconnect): the robot's counters went on while the link was down, so the pose stays
   /// continuous instead of restarting within half the counter range. Its CONFIG reply comes
@@ -111,10 +129,17 @@ class PioneerSession {
 
  private:
   enum class Reply : std::uint8_t { none, packet, io_error };
+  /// The handshake's stages: SYNC0..2 (with attempts), then OPEN/SONAR/CONFIG sent and the
+  /// first SIP awaited, then the CONFIG reply awaited.
+  enum class OpenStage : std::uint8_t { idle, sync, first_sip, config_reply, finished };
+  OpenProgress finish_open(hal::BaseStatus status) noexcept;
+  /// One pass of the SYNC stage: true when it moved on (a reply handled, an attempt restarted)
+  /// and should be run again at once; false when it needs bytes.
+  bool sync_step(hal::Micros now, OpenProgress& done) noexcept;
+  hal::BaseStatus start_attempt() noexcept;
+  hal::BaseStatus send_open_commands() noexcept;
   hal::BaseStatus send(const Frame& frame) noexcept;
-  Reply wait_packet(hal::Micros until_us) noexcept;
   Reply pump(hal::Micros wait_us) noexcept;
-  hal::BaseStatus handshake(hal::Micros deadline_us) noexcept;
   void handle_packet(std::span<const std::uint8_t> payload) noexcept;
   bool choose_params() noexcept;
   void update_description() noexcept;
@@ -139,6 +164,18 @@ class PioneerSession {
   hal::Micros last_tx_us_ = 0;
   hal::Micros last_command_us_ = 0;
   hal::Micros last_sip_us_ = 0;
+  // The handshake in progress (begin_open/advance_open).
+  OpenStage stage_ = OpenStage::idle;
+  hal::BaseStatus open_status_ = hal::BaseStatus::not_connected;
+  hal::Micros open_deadline_us_ = 0;
+  hal::Micros step_until_us_ = 0;    ///< the SYNC step's reply is due by then
+  hal::Micros config_until_us_ = 0;  ///< the CONFIG reply is waited for until then
+  int attempt_ = 0;
+  bool attempt_started_ = false;
+  bool answered_wrongly_ = false;
+  bool sent_close_ = false;
+  std::uint8_t sync_step_ = 0;
+  std::uint8_t sent_step_ = 0xFF;  ///< the SYNC step sent last (0xFF: none this attempt)
   const char* fault_reason_ = "";
   std::array<char, 160> refusal_{};  ///< why the robot was refused (names what it sent)
 };
