@@ -89,3 +89,16 @@ if(NOT CMAKE_BUILD_TYPE MATCHES "[Ss]an$")  # sanitizer builds: too slow under a
   set_tests_properties("vm: SocketCAN and the bridge on a real kernel (qemu, Debian's kernel, vcan)" PROPERTIES
     LABELS vm TIMEOUT 900 RUN_SERIAL TRUE)
 endif()
+
+# The firmware's robot base (issue 13): TickedPioneerBase from a plain loop against the
+# fastnav-robot-sim executable, which the tests start, kill and restart.
+fastnav_add_tests(ticked_link_tests PREFIX "integration: " TIMEOUT 120
+  SOURCES
+    test_ticked_link.cpp
+    support/robot_sim_process.cpp
+  INCLUDES support
+  DEFINITIONS FASTNAV_ROBOT_SIM="$<TARGET_FILE:fastnav-robot-sim>"
+  DEPENDS fastnav::pioneer_threadless fastnav::posix)
+if(TARGET ticked_link_tests)
+  add_dependencies(ticked_link_tests fastnav-robot-sim)
+endif()

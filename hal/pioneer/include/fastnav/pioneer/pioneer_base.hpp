@@ -1,8 +1,9 @@
 #pragma once
-// hal::RobotBase over the Pioneer protocol: a PioneerSession run by a service thread that
-// reads SIPs, sends the keep-alive, enforces the command watchdog even when the controller
-// thread is stuck, and reconnects after a link fault. Host-side backend: it uses a thread and
-// the heap, so it is not part of the bare-metal image.
+// hal::RobotBase over the Pioneer protocol for a host: the firmware's TickedPioneerBase (the
+// handshake, keep-alive, command watchdog, fault detection and reconnect, one implementation)
+// ticked by a service thread, so the watchdog holds even when the controller thread is stuck,
+// with links opened by a std::function. Host-side backend: it uses a thread and the heap, so it
+// is not part of the bare-metal image.
 #include <condition_variable>
 #include <functional>
 #include <memory>
@@ -16,21 +17,18 @@
 #include "fastnav/hal/result.hpp"
 #include "fastnav/hal/robot_base.hpp"
 #include "fastnav/pioneer/session.hpp"
+#include "fastnav/pioneer/ticked_base.hpp"
 
 namespace fastnav::pioneer {
 
 /// Opens (or reopens) the transport: a stream, or a one-line reason why not (LinkOpener::result_type).
 using LinkOpener = std::function<hal::Result<std::unique_ptr<hal::ByteStream>>()>;
 
-struct BaseConfig {
-  /// The session's settings; its params and params_file are set from the two below.
-  SessionConfig session{};
+/// The link's timing (LinkTiming: the session's settings, whose params and params_file are
+/// set from the two below, and the reconnect intervals) and the robot's parameters.
+struct BaseConfig : LinkTiming {
   std::optional<RobotParams> model;  ///< a named model instead of what the robot reports
   std::string params_file_text;      ///< an ARIA parameter file's text, or empty
-  hal::Micros reconnect_interval_us = 500 * hal::kMicrosPerMilli;
-  hal::Micros reconnect_timeout_us = 5 * hal::kMicrosPerSecond;  ///< per reconnect attempt
-  /// connect(): the pause between attempts while the link cannot be opened or does not answer.
-  hal::Micros connect_retry_interval_us = 250 * hal::kMicrosPerMilli;
 };
 
 struct BaseHealth {
@@ -66,27 +64,20 @@ class PioneerBase final : public hal::RobotBase {
   BaseHealth health() const;
 
  private:
+  class OpenerSource;
   void run();
-  hal::BaseStatus open_session(hal::Micros timeout_us, std::unique_lock<std::mutex>& lock);
-  template <class F>
-  hal::BaseStatus with_session(F&& f);
+  /// One tick of the base under `lock`, which the opener may let go while it opens a link.
+  void tick_locked(std::unique_lock<std::mutex>& lock);
 
   LinkOpener opener_;
-  const hal::Clock& clock_;
   BaseConfig config_;
 
   mutable std::mutex mutex_;
   std::condition_variable changed_;
-  std::unique_ptr<hal::ByteStream> link_;
-  std::unique_ptr<PioneerSession> session_;
-  hal::RobotState state_{};
-  hal::RobotIdentity identity_{};
+  std::unique_ptr<OpenerSource> source_;  ///< before base_: the base refers to it
+  std::optional<TickedPioneerBase> base_;
   std::uint32_t returned_sequence_ = 0;
-  std::uint32_t sequence_offset_ = 0;  ///< keeps state.sequence rising across reconnects
-  bool want_motors_ = false;
-  bool faulted_ = false;
   bool stopping_ = false;
-  BaseHealth health_{};
   std::thread thread_;
 };
 

@@ -93,7 +93,7 @@ class PioneerSession {
   /// Carries the odometry of an earlier session with the same robot into this one (after a
   /// reconnect): the robot's counters went on while the link was down, so the pose stays
   /// continuous instead of restarting within half the counter range. Its CONFIG reply comes
-  /// along too, so open() does not wait for CONFIG again. Call before open(). O(1).
+  /// along too, so open() does not wait for CONFIG again. Call before open(). O(kMaxPayload).
   void continue_from(const PioneerSession& earlier) noexcept;
   bool is_open() const noexcept { return open_; }
 
@@ -102,12 +102,19 @@ class PioneerSession {
   /// O(bytes read); allocates nothing.
   ServiceEvent service(hal::Micros wait_us) noexcept;
 
+  // The commands: not_connected unless open; each is O(1) plus its writes, each bounded by
+  // SessionConfig::write_timeout_us; none allocates.
+  /// ENABLE: one write.
   hal::BaseStatus enable_motors(bool on) noexcept;
-  /// VEL in mm/s and RVEL in deg/s, clamped to the robot's limits; restarts the command watchdog.
+  /// VEL in mm/s and RVEL in deg/s, clamped to the robot's limits; restarts the command
+  /// watchdog. Two writes.
   hal::BaseStatus set_velocity(float v_mps, float w_radps) noexcept;
+  /// STOP: one write.
   hal::BaseStatus stop() noexcept;
+  /// E-STOP and motors off: two writes.
   hal::BaseStatus emergency_stop() noexcept;
-  /// STOP, motors off, CLOSE; the session is closed afterwards whatever the link says.
+  /// STOP, motors off, CLOSE; the session is closed afterwards whatever the link says. Three
+  /// writes at most.
   void close() noexcept;
 
   const hal::RobotState& state() const noexcept { return state_; }
