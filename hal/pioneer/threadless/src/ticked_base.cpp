@@ -1,7 +1,7 @@
 #include "fastnav/pioneer/ticked_base.hpp"
 
 #include <algorithm>
-#include <cstdio>
+#include <initializer_list>
 #include <utility>
 
 namespace fastnav::pioneer {
@@ -15,7 +15,11 @@ TickedPioneerBase::TickedPioneerBase(StreamSource& source, const hal::Clock& clo
 TickedPioneerBase::~TickedPioneerBase() { disconnect(); }
 
 void TickedPioneerBase::set_error(const char* prefix, const char* what) noexcept {
-  std::snprintf(last_error_.data(), last_error_.size(), "%s%s", prefix, what);
+  // Plain copies, not snprintf: a bare-metal image links no C library for this.
+  std::size_t n = 0;
+  for (const char* part : {prefix, what})
+    for (const char* c = part; *c != '\0' && n + 1 < last_error_.size(); ++c) last_error_[n++] = *c;
+  last_error_[n] = '\0';
 }
 
 void TickedPioneerBase::begin_connect(hal::Micros timeout_us) noexcept {
