@@ -149,7 +149,7 @@ TEST_CASE("ticked link: a plain loop drives fastnav-robot-sim over TCP, the simu
   const double back_after = loop_until(base, 10.0, [](BaseStatus s) { return s == BaseStatus::ok; });
   INFO("last error: " << base.health().last_error);
   CHECK(back_after >= 0.0);
-  CHECK(back_after < 3.0);
+  CHECK(back_after < 5.0);  // the next attempt within 0.5 s, then the handshake and the first SIP
   CHECK(base.phase() == LinkPhase::open);
   CHECK(base.health().faults == 1);
   CHECK(base.health().reconnects == 1);

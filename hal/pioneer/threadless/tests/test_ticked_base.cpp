@@ -355,3 +355,37 @@ TEST_CASE("ticked base: a whole session allocates nothing: connect, drive, watch
   CHECK(seen.watchdog_stops == 1);
   CHECK(rig.base.health().reconnects == 1);
 }
+
+TEST_CASE("ticked base: tick(0) never waits: a loop that keeps its own time connects, drives, and reconnects after a cut") {
+  Rig rig;
+  hal::Micros waited_in_ticks = 0;  // simulated time that passed inside tick(0) calls
+  const auto cycle = [&] {
+    const hal::Micros t0 = rig.clock.now_us();
+    rig.base.tick(0);
+    waited_in_ticks += rig.clock.now_us() - t0;
+    rig.wire.run_for(2 * kMicrosPerMilli);  // the rest of the loop's 2 ms cycle
+  };
+  const auto cycle_until = [&](auto done, double seconds) {
+    const hal::Micros start = rig.clock.now_us();
+    while (!done() && rig.clock.now_us() - start < static_cast<hal::Micros>(seconds * 1e6)) cycle();
+    return done();
+  };
+  rig.base.begin_connect(5 * kMicrosPerSecond);
+  REQUIRE(cycle_until([&] { return rig.base.phase() != LinkPhase::connecting; }, 6.0));
+  REQUIRE(rig.base.phase() == LinkPhase::open);
+  REQUIRE(rig.base.enable_motors(true) == BaseStatus::ok);
+  const std::uint32_t first = rig.base.latest_state().sequence;
+  const hal::Micros drive_from = rig.clock.now_us();
+  while (rig.clock.now_us() - drive_from < 2 * kMicrosPerSecond) {
+    (void)rig.base.set_velocity(0.3F, 0.0F);
+    cycle();
+  }
+  CHECK(rig.base.latest_state().sequence - first >= 19);
+  CHECK(rig.robot.model.velocity_mps() == Approx(0.3F).margin(1e-3));
+  rig.wire.set_cut(true);
+  CHECK(cycle_until([&] { return rig.base.phase() == LinkPhase::reconnecting; }, 2.0));
+  rig.wire.set_cut(false);
+  CHECK(cycle_until([&] { return rig.base.phase() == LinkPhase::open; }, 10.0));
+  CHECK(rig.base.health().reconnects == 1);
+  CHECK(waited_in_ticks == 0);
+}
