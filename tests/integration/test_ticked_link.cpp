@@ -105,11 +105,12 @@ void drive_and_watchdog(pioneer::TickedPioneerBase& base) {
   loop(base, 2.0, [&] { (void)base.set_velocity(0.3F, 0.0F); });
   CHECK(base.latest_state().left_wheel_mps == Approx(0.3F).margin(0.02));
   CHECK(base.latest_state().odometry.position.x() > 0.2F);
-  // The loop goes on ticking but commands nothing: the base stops the robot, well before the
-  // robot's own 2 s watchdog would.
+  // The last command; then the loop goes on ticking but commands nothing: the base stops the
+  // robot, well before the robot's own 2 s watchdog would.
+  REQUIRE(base.set_velocity(0.3F, 0.0F) == BaseStatus::ok);
   const auto quiet = std::chrono::steady_clock::now();
   const double stop_sent = loop_until(base, 2.0, [&](BaseStatus) { return base.health().session.watchdog_stops > 0; });
-  CHECK(stop_sent >= 0.45);
+  CHECK(stop_sent >= 0.49);  // 500 ms after the last command (the clocks differ by microseconds)
   CHECK(stop_sent < 0.9);
   CHECK(loop_until(base, 3.0, [&](BaseStatus) { return wheels_stopped(base.latest_state()); }) >= 0.0);
   CHECK(seconds_since(quiet) < 1.95);  // 0.5 s watchdog + 1 s deceleration from 300 mm/s
