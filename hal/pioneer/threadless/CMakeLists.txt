@@ -5,6 +5,7 @@ fastnav_add_module(pioneer_threadless STATIC_RULES
   SOURCES
     src/session.cpp
     src/ticked_base.cpp
+  PRIVATE_INCLUDES src
   DEPENDS fastnav::pioneer_protocol fastnav::hal)
 
 # Scripted streams for the handshake's and the link's edges, in simulated time; the heap-use
@@ -12,5 +13,6 @@ fastnav_add_module(pioneer_threadless STATIC_RULES
 fastnav_add_tests(pioneer_threadless_tests PREFIX "pioneer: " COUNT_ALLOCATIONS
   SOURCES
     tests/test_ticked_base.cpp
-  INCLUDES tests
+    tests/test_fixed_text.cpp
+  INCLUDES tests src
   DEPENDS fastnav::pioneer_threadless fastnav::host_sim)

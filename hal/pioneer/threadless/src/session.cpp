@@ -2,13 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 
 #include "fastnav/pioneer/commands.hpp"
 #include "fastnav/pioneer/param_file.hpp"
 #include "fastnav/pioneer/robot_table.hpp"
 #include "fastnav/pioneer/sip.hpp"
+#include "fixed_text.hpp"
 
 namespace fastnav::pioneer {
 namespace {
@@ -38,9 +38,8 @@ bool PioneerSession::choose_params() noexcept {
   if (base == nullptr && !file.empty()) base = find_model(param_file_subclass(file).view());
   if (base == nullptr) base = find_robot(identity_.robot_class.data(), identity_.subclass.data());
   if (base == nullptr && file.empty()) {
-    std::snprintf(refusal_.data(), refusal_.size(),
-                  "the robot says class '%s', subclass '%s': no built-in parameters for it", identity_.robot_class.data(),
-                  identity_.subclass.data());
+    FixedText(refusal_) << "the robot says class '" << std::string_view(identity_.robot_class.data()) << "', subclass '"
+                        << std::string_view(identity_.subclass.data()) << "': no built-in parameters for it";
     fault_reason_ = refusal_.data();
     return false;
   }
@@ -48,8 +47,8 @@ bool PioneerSession::choose_params() noexcept {
   if (!file.empty()) {
     const ParamFileResult r = apply_param_file(file, chosen);
     if (r.status != ParamFileStatus::ok) {
-      std::snprintf(refusal_.data(), refusal_.size(), "the parameter file: line %u, %s: %s", static_cast<unsigned>(r.line),
-                    r.key.view().data(), to_string(r.status));
+      FixedText(refusal_) << "the parameter file: line " << r.line << ", " << std::string_view(r.key.view().data()) << ": "
+                          << std::string_view(to_string(r.status));
       fault_reason_ = refusal_.data();
       return false;
     }

@@ -1,8 +1,9 @@
 #include "fastnav/pioneer/ticked_base.hpp"
 
 #include <algorithm>
-#include <initializer_list>
 #include <utility>
+
+#include "fixed_text.hpp"
 
 namespace fastnav::pioneer {
 
@@ -15,11 +16,7 @@ TickedPioneerBase::TickedPioneerBase(StreamSource& source, const hal::Clock& clo
 TickedPioneerBase::~TickedPioneerBase() { disconnect(); }
 
 void TickedPioneerBase::set_error(const char* prefix, const char* what) noexcept {
-  // Plain copies, not snprintf: a bare-metal image links no C library for this.
-  std::size_t n = 0;
-  for (const char* part : {prefix, what})
-    for (const char* c = part; *c != '\0' && n + 1 < last_error_.size(); ++c) last_error_[n++] = *c;
-  last_error_[n] = '\0';
+  FixedText(last_error_) << std::string_view(prefix) << std::string_view(what);
 }
 
 void TickedPioneerBase::begin_connect(hal::Micros timeout_us) noexcept {
