@@ -150,7 +150,7 @@ int mcu_command(const McuArgs& a, const Platform& p) {
                               .dump()
                               .c_str());
     } else {
-      std::printf("uploaded %d x %d cells of %.3f m in %zu chunks%s\n", grid->width(), grid->height(), frame.resolution_m,
+      std::printf("uploaded %d x %d cells of %.3f m in %zu chunks%s\n", grid->width(), grid->height(), static_cast<double>(frame.resolution_m),
                   *r.value, start ? ", start set" : "");
     }
     return 0;
@@ -162,7 +162,7 @@ int mcu_command(const McuArgs& a, const Platform& p) {
     }
     const auto r = board.set_goal(*goal);
     if (!r) return fail(a, r);
-    if (!a.json) std::printf("run started to %.3f %.3f\n", goal->x(), goal->y());
+    if (!a.json) std::printf("run started to %.3f %.3f\n", static_cast<double>(goal->x()), static_cast<double>(goal->y()));
     if (a.json) std::printf("%s\n", nlohmann::json{{"started", true}, {"goal_x_m", goal->x()}, {"goal_y_m", goal->y()}}.dump().c_str());
     return 0;
   }
@@ -185,7 +185,7 @@ int mcu_command(const McuArgs& a, const Platform& p) {
     const hal::Micros wait = end >= 0 ? end - now : 4 * static_cast<hal::Micros>(period_ms) * hal::kMicrosPerMilli;
     const auto t = board.next_telemetry(wait);
     if (!t) {
-      if (t.error == "timeout" && end >= 0) break;
+      if (t.kind == hal::Failure::timed_out && end >= 0) break;
       rc = fail(a, t);
       break;
     }

@@ -49,7 +49,7 @@ hal::Result<McuClient::Reply> McuClient::receive(hal::Micros deadline_us, std::u
       // Anything else (telemetry while waiting for a reply, a late reply to an earlier try) is skipped.
     }
     const hal::Micros now = clock_.now_us();
-    if (now >= deadline_us) return hal::Result<Reply>::failure("timeout");
+    if (now >= deadline_us) return hal::Result<Reply>::failure("no message in time", hal::Failure::timed_out);
     const hal::IoResult r = link_.read(buffer, deadline_us - now);
     if (r.status == hal::IoStatus::closed || r.status == hal::IoStatus::error) {
       return hal::Result<Reply>::failure(std::string("the link ") + hal::to_string(r.status), hal::Failure::failed);
@@ -71,7 +71,7 @@ hal::Result<McuClient::Reply> McuClient::transact(hl::MessageType request, Encod
                                          hl::to_string(request));
     }
     hal::Result<Reply> reply = receive(clock_.now_us() + timing_.reply_timeout_us, seq, false);
-    if (reply || reply.error != "timeout") return reply;
+    if (reply.kind != hal::Failure::timed_out || reply) return reply;
   }
   return hal::Result<Reply>::failure(std::string("no reply from the board to ") + hl::to_string(request) + " after " +
                                      std::to_string(timing_.attempts) + " tries of " +
