@@ -21,6 +21,6 @@ fastnav_add_module(cli
     src/cmd_bridge.cpp
   PRIVATE_INCLUDES src
   DEPENDS fastnav::cli_robot fastnav::core fastnav::hal
-  PRIVATE_DEPENDS fastnav::maps fastnav::peers fastnav::navigator fastnav::scenarios fastnav::render fastnav::offline
+  PRIVATE_DEPENDS fastnav::maps fastnav::peers fastnav::navigator fastnav::nav_host fastnav::scenarios fastnav::render fastnav::offline
     CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(fastnav_cli PRIVATE FASTNAV_DEFAULT_DATA_DIR="${FASTNAV_SHARED_DIR}/movingai")

@@ -26,5 +26,5 @@ function(fastnav_add_cli_robot)
     INCLUDE_DIR ${_dir}/include
     PRIVATE_INCLUDES ${_dir}/src
     DEPENDS fastnav::core fastnav::hal CLI11::CLI11
-    PRIVATE_DEPENDS ${arg_MAPS} fastnav::navigator nlohmann_json::nlohmann_json)
+    PRIVATE_DEPENDS ${arg_MAPS} fastnav::navigator fastnav::nav_host nlohmann_json::nlohmann_json)
 endfunction()

@@ -1,4 +1,6 @@
 # The navigation controller: sense, plan, follow, replan, recover, on hal::RobotBase only.
+# Under the core's rules (it is flashed): no heap, no exceptions, no RTTI, no OS; the rules
+# check (tests/core_rules) scans this folder, and the tests below count heap use over runs.
 fastnav_add_module(navigator
   SOURCES
     src/profile.cpp
@@ -12,12 +14,18 @@ fastnav_add_module(navigator
     src/recovery.cpp
     src/navigator.cpp
   PRIVATE_INCLUDES src
-  DEPENDS fastnav::core fastnav::hal)
+  DEPENDS fastnav::core fastnav::hal
+  STATIC_RULES)
 
 fastnav_add_tests(navigator_tests PREFIX "navigator: " TIMEOUT 300
   SOURCES
-    tests/test_profile.cpp
-    tests/test_parts.cpp   # the parts alone (src/), on core grids
+    tests/test_parts.cpp   # the parts alone, on core grids
     tests/test_navigator.cpp
   INCLUDES src
-  DEPENDS fastnav::navigator fastnav::host_sim)
+  DEPENDS fastnav::navigator fastnav::nav_host fastnav::host_sim)
+
+# Whole simulated runs under the heap-use counter: after start(), nothing is allocated.
+fastnav_add_tests(navigator_no_alloc_tests PREFIX "navigator: " TIMEOUT 300
+  SOURCES tests/test_no_alloc.cpp
+  DEPENDS fastnav::navigator fastnav::host_sim
+  COUNT_ALLOCATIONS)

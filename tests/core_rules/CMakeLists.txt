@@ -8,6 +8,11 @@ set(_fixtures ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
 add_test(NAME "core_rules: core is heap and exception free"
   COMMAND ${Python3_EXECUTABLE} ${_checker} ${PROJECT_SOURCE_DIR}/core)
 
+# The controller is flashed too: its folder (not its host-side tests) under the same rules.
+add_test(NAME "core_rules: the controller (app/navigator) is heap and exception free"
+  COMMAND ${Python3_EXECUTABLE} ${_checker} --exclude ${PROJECT_SOURCE_DIR}/app/navigator/tests
+          ${PROJECT_SOURCE_DIR}/app/navigator)
+
 add_test(NAME "core_rules: checker catches a planted violation"
   COMMAND ${Python3_EXECUTABLE} ${_checker} ${_fixtures}/bad)
 set_tests_properties("core_rules: checker catches a planted violation" PROPERTIES WILL_FAIL TRUE)

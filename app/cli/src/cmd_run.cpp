@@ -5,6 +5,8 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <memory>
 #include <optional>
 
 #include "commands.hpp"
@@ -13,6 +15,9 @@
 #include "fastnav/maps/core_grid.hpp"
 #include "fastnav/maps/load.hpp"
 #include "known_map.hpp"
+#include "fastnav/nav_host/profiles.hpp"
+#include "fastnav/nav_host/run_recorder.hpp"
+#include "fastnav/nav_host/texts.hpp"
 #include "fastnav/navigator/navigator.hpp"
 #include "stats.hpp"
 #include "text_numbers.hpp"
@@ -137,7 +142,7 @@ std::string parse_run_places(const std::string& start_text, const std::string& g
 }
 
 int run_command(const RunArgs& a, const Platform& platform) {
-  auto profile = nav::named_profile(a.mode);
+  auto profile = nav_host::named_profile(a.mode);
   if (!profile) {
     std::fprintf(stderr, "fastnav run: unknown mode '%s' (m1, m2, fastnav)\n", a.mode.c_str());
     return 2;
@@ -201,7 +206,9 @@ int run_command(const RunArgs& a, const Platform& platform) {
     return 1;
   }
   StateTap tap(*opened.base);
-  nav::Navigator navigator(tap);
+  // The controller's memory: one allocation of the storage object (the controller allocates nothing).
+  auto storage = std::make_unique<nav::NavigatorStorage<nav::kMaxMapSide>>();
+  nav::Navigator navigator(tap, *storage, *platform.clock);
   nav::NavigatorSetup setup;
   const core::GridView view = grid->view();
   setup.known_map = &view;
@@ -210,10 +217,12 @@ int run_command(const RunArgs& a, const Platform& platform) {
                             core::deg_to_rad(static_cast<float>(ends->start_heading_deg))};
   setup.goal = {static_cast<float>(ends->goal_x), static_cast<float>(ends->goal_y)};
   setup.profile = *profile;
-  if (a.trace) setup.trace = [](const std::string& line) { std::fprintf(stderr, "  %s\n", line.c_str()); };
-  const std::string error = navigator.start(setup);
-  if (!error.empty()) {
-    std::fprintf(stderr, "fastnav run: %s\n", error.c_str());
+  nav_host::RunRecorder recorder(a.trace ? [](const std::string& line) { std::fprintf(stderr, "  %s\n", line.c_str()); }
+                                         : std::function<void(const std::string&)>{});
+  setup.observer = &recorder;
+  const nav::StartError error = navigator.start(setup);
+  if (error != nav::StartError::none) {
+    std::fprintf(stderr, "fastnav run: %s\n", nav_host::describe(error, setup, storage->max_side).c_str());
     opened.base->disconnect();
     return 2;
   }
@@ -221,7 +230,7 @@ int run_command(const RunArgs& a, const Platform& platform) {
   std::vector<std::string> clamped;
   const nav::ProfileClamps& clamps = navigator.report().profile_clamped;
   for (std::uint8_t i = 0; i < clamps.count; ++i) {
-    clamped.push_back(nav::to_string(clamps.items[i]));
+    clamped.push_back(nav_host::to_string(clamps.items[i]));
     std::fprintf(stderr, "fastnav run: profile clamped to the robot: %s\n", clamped.back().c_str());
   }
   const auto publish = [&] {
@@ -245,12 +254,13 @@ int run_command(const RunArgs& a, const Platform& platform) {
   const std::string model = opened.model_report ? opened.model_report().model : std::string();
   opened.base->disconnect();
   if (telemetry) telemetry->close();  // the final record goes out first
-  const Summary cycle = summarize(r.cycle_us);
+  const Summary cycle = summarize(recorder.record().cycle_us);
+  const std::string reason = nav_host::describe(r.end);
   if (a.json) {
     nlohmann::json j{{"arrived", end == nav::NavState::arrived},
                      {"unreachable", end == nav::NavState::unreachable},
                      {"state", nav::to_string(end)},
-                     {"reason", r.reason},
+                     {"reason", reason},
                      {"time_s", r.time_s},
                      {"path_length_m", r.path_length_m},
                      {"replans", r.replans},
@@ -276,7 +286,7 @@ int run_command(const RunArgs& a, const Platform& platform) {
     std::printf("%s\n", j.dump().c_str());
   } else {
     std::printf("run %s: %s%s%s after %.1f s; driven %.2f m, %u replans, %u recoveries; at (%.2f, %.2f) by odometry\n",
-                a.robot.c_str(), nav::to_string(end), r.reason.empty() ? "" : ": ", r.reason.c_str(), r.time_s,
+                a.robot.c_str(), nav::to_string(end), reason.empty() ? "" : ": ", reason.c_str(), r.time_s,
                 r.path_length_m, r.replans, r.recoveries, static_cast<double>(pose.position.x()),
                 static_cast<double>(pose.position.y()));
     if (telemetry)

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "fastnav/nav_host/profiles.hpp"
 #include "profile_overrides.hpp"
 #include "fastnav/render/run_picture.hpp"
 #include "sim_run.hpp"
@@ -17,7 +18,7 @@ namespace {
 
 nlohmann::json run_json(const SimOutcome& o, const std::string& scenario, int obstacles, std::uint64_t seed,
                         const scenarios::Scenario& s) {
-  const Summary cycle = summarize(o.report.cycle_us), replan = summarize(o.report.replan_us);
+  const Summary cycle = summarize(o.record.cycle_us), replan = summarize(o.record.replan_us);
   nlohmann::json j{{"arrived", o.arrived},
                    {"unreachable", o.unreachable},
                    {"sim_time_s", o.report.time_s},
@@ -27,7 +28,7 @@ nlohmann::json run_json(const SimOutcome& o, const std::string& scenario, int ob
                    {"min_clearance_m", o.min_clearance_m},
                    {"recoveries", o.report.recoveries},
                    {"state", nav::to_string(o.report.state)},
-                   {"reason", o.report.reason},
+                   {"reason", o.reason},
                    {"mode", o.profile},
                    {"scenario", scenario},
                    {"seed", seed},
@@ -43,9 +44,9 @@ nlohmann::json run_json(const SimOutcome& o, const std::string& scenario, int ob
 }
 
 void print_run(const SimOutcome& o, const scenarios::Scenario& s) {
-  const Summary cycle = summarize(o.report.cycle_us);
+  const Summary cycle = summarize(o.record.cycle_us);
   std::printf("sim %s, mode %s: %s%s%s after %.1f s simulated\n", s.name.c_str(), o.profile.c_str(),
-              nav::to_string(o.report.state), o.report.reason.empty() ? "" : ": ", o.report.reason.c_str(),
+              nav::to_string(o.report.state), o.reason.empty() ? "" : ": ", o.reason.c_str(),
               o.report.time_s);
   std::printf("  driven %.2f m (shortest in the truth %.2f m), %u replans, %u recoveries, %u collisions, "
               "min clearance %.3f m, goal error %.3f m\n",
@@ -58,15 +59,15 @@ std::string draw(const std::string& path, const scenarios::Scenario& s, const Si
   render::RunPicture picture;
   picture.scenario = &s;
   picture.occupancy = n != nullptr ? &n->occupancy() : nullptr;
-  picture.trajectory = o.report.trajectory;
-  picture.paths = o.report.paths;
+  picture.trajectory = o.record.trajectory;
+  picture.paths = o.record.paths;
   return render::write_png(path, picture);
 }
 
 }  // namespace
 
 int sim_command(const SimArgs& a, const Platform& platform) {
-  auto profile = nav::named_profile(a.mode);
+  auto profile = nav_host::named_profile(a.mode);
   if (!profile) {
     std::fprintf(stderr, "fastnav sim: unknown mode '%s' (m1, m2, fastnav)\n", a.mode.c_str());
     return 2;
@@ -94,11 +95,11 @@ int sim_command(const SimArgs& a, const Platform& platform) {
     int index = 0;
     for (const Row& r : rows) {
       ++index;
-      nav::Profile p = *nav::named_profile(r.mode);
+      nav::Profile p = *nav_host::named_profile(r.mode);
       (void)apply_profile_overrides(p, a.config, a.set);  // checked above on the default profile
       const scenarios::Scenario s = scenarios::paper_room(r.obstacles);
-      std::unique_ptr<nav::Navigator> kept;
-      const SimOutcome o = run_scenario(platform, s, SimRunOptions{p, a.seed, a.trace}, &kept);
+      SimController kept;
+      const SimOutcome o = run_scenario(platform, s, SimRunOptions{p, r.mode, a.seed, a.trace}, &kept);
       all_arrived = all_arrived && o.arrived;
       if (a.json) {
         nlohmann::json j = run_json(o, "paper-room", r.obstacles, a.seed, s);
@@ -110,7 +111,7 @@ int sim_command(const SimArgs& a, const Platform& platform) {
                     o.report.path_length_m, o.report.replans, o.report.recoveries, o.min_clearance_m, o.collisions);
       }
       if (!a.png.empty() && index == 4) {
-        const std::string error = draw(a.png, s, o, kept.get());
+        const std::string error = draw(a.png, s, o, kept.navigator.get());
         if (!error.empty()) {
           std::fprintf(stderr, "fastnav sim: --png: %s\n", error.c_str());
           return 2;
@@ -129,10 +130,10 @@ int sim_command(const SimArgs& a, const Platform& platform) {
     std::vector<double> replan_us, cycle_us;
     for (std::uint64_t seed = a.seed_from; seed <= a.seed_to; ++seed) {
       const scenarios::Scenario s = docked ? scenarios::docked_scenario(seed) : scenarios::random_scenario(seed);
-      std::unique_ptr<nav::Navigator> kept;
-      const SimOutcome o = run_scenario(platform, s, SimRunOptions{*profile, seed, a.trace}, &kept);
+      SimController kept;
+      const SimOutcome o = run_scenario(platform, s, SimRunOptions{*profile, a.mode, seed, a.trace}, &kept);
       if (!a.png.empty() && seed == a.seed_to) {  // the picture shows the last run
-        const std::string error = draw(a.png, s, o, kept.get());
+        const std::string error = draw(a.png, s, o, kept.navigator.get());
         if (!error.empty()) {
           std::fprintf(stderr, "fastnav sim: --png: %s\n", error.c_str());
           return 2;
@@ -144,15 +145,15 @@ int sim_command(const SimArgs& a, const Platform& platform) {
       collisions += o.collisions;
       const bool right = s.goal_reachable_in_truth ? o.arrived : o.unreachable;
       wrong += right ? 0U : 1U;
-      replan_us.insert(replan_us.end(), o.report.replan_us.begin(), o.report.replan_us.end());
-      cycle_us.insert(cycle_us.end(), o.report.cycle_us.begin(), o.report.cycle_us.end());
+      replan_us.insert(replan_us.end(), o.record.replan_us.begin(), o.record.replan_us.end());
+      cycle_us.insert(cycle_us.end(), o.record.cycle_us.begin(), o.record.cycle_us.end());
       if (a.json) runs.push_back(run_json(o, a.scenario, 0, seed, s));
       else
         std::printf("seed %llu: %-11s truth %-11s %6.1f s %6.2f m %3u replans %2u recoveries %u collisions%s%s\n",
                     static_cast<unsigned long long>(seed), nav::to_string(o.report.state),
                     s.goal_reachable_in_truth ? "reachable" : "unreachable", o.report.time_s, o.report.path_length_m,
                     o.report.replans, o.report.recoveries, o.collisions, right ? "" : "   <-- WRONG: ",
-                    right ? "" : o.report.reason.c_str());
+                    right ? "" : o.reason.c_str());
     }
     const Summary replan = summarize(replan_us), cycle = summarize(cycle_us);
     const std::uint64_t count = a.seed_to - a.seed_from + 1;
@@ -166,13 +167,13 @@ int sim_command(const SimArgs& a, const Platform& platform) {
                              {"wrong", wrong},
                              {"cycle_p99_us", cycle.p99},
                              {"replan_median_us", replan.median},
-                             {"mode", profile->name}};
+                             {"mode", a.mode}};
       for (auto& r : runs) std::printf("%s\n", r.dump().c_str());
       std::printf("%s\n", summary.dump().c_str());
     } else {
       std::printf("%llu runs, mode %s: %u arrived, %u reported unreachable (%u truly unreachable), %u wrong, "
                   "%u collisions; replan median %.0f us, p99 %.0f us; control cycle p99 %.0f us\n",
-                  static_cast<unsigned long long>(count), profile->name.c_str(), arrived, unreachable_reported,
+                  static_cast<unsigned long long>(count), a.mode.c_str(), arrived, unreachable_reported,
                   unreachable_true, wrong, collisions, replan.median, replan.p99, cycle.p99);
     }
     return wrong == 0 ? 0 : 1;
@@ -184,12 +185,12 @@ int sim_command(const SimArgs& a, const Platform& platform) {
     return 2;
   }
   const scenarios::Scenario& s = *made.scenario;
-  std::unique_ptr<nav::Navigator> kept;
-  const SimOutcome o = run_scenario(platform, s, SimRunOptions{*profile, a.seed, a.trace}, &kept);
+  SimController kept;
+  const SimOutcome o = run_scenario(platform, s, SimRunOptions{*profile, a.mode, a.seed, a.trace}, &kept);
   if (a.json) std::printf("%s\n", run_json(o, a.scenario, a.obstacles, a.seed, s).dump().c_str());
   else print_run(o, s);
   if (!a.png.empty()) {
-    const std::string error = draw(a.png, s, o, kept.get());
+    const std::string error = draw(a.png, s, o, kept.navigator.get());
     if (!error.empty()) {
       std::fprintf(stderr, "fastnav sim: --png: %s\n", error.c_str());
       return 2;

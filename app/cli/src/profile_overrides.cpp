@@ -4,6 +4,8 @@
 
 #include <fstream>
 
+#include "fastnav/nav_host/profiles.hpp"
+
 namespace fastnav::cli {
 
 std::string apply_profile_overrides(nav::Profile& profile, const std::string& config_path,
@@ -14,14 +16,14 @@ std::string apply_profile_overrides(nav::Profile& profile, const std::string& co
     if (!in || config.is_discarded() || !config.is_object()) return "--config " + config_path + ": not a readable JSON object";
     for (const auto& [key, value] : config.items()) {
       const std::string text = value.is_string() ? value.get<std::string>() : value.dump();
-      const std::string error = nav::set_parameter(profile, key, text);
+      const std::string error = nav_host::set_parameter(profile, key, text);
       if (!error.empty()) return "--config " + config_path + ": " + error;
     }
   }
   for (const std::string& kv : set) {
     const auto eq = kv.find('=');
     if (eq == std::string::npos) return "--set: expected KEY=VALUE, got '" + kv + "'";
-    const std::string error = nav::set_parameter(profile, kv.substr(0, eq), kv.substr(eq + 1));
+    const std::string error = nav_host::set_parameter(profile, kv.substr(0, eq), kv.substr(eq + 1));
     if (!error.empty()) return "--set: " + error;
   }
   return {};

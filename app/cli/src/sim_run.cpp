@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <utility>
 
+#include "fastnav/nav_host/texts.hpp"
 
 namespace fastnav::cli {
 namespace {
@@ -30,20 +33,25 @@ double clearance(const core::GridView& view, const core::GridFrame& f, const cor
 }  // namespace
 
 SimOutcome run_scenario(const Platform& platform, const scenarios::Scenario& scenario, const SimRunOptions& options,
-                        std::unique_ptr<nav::Navigator>* keep) {
+                        SimController* keep) {
   SimOutcome out;
-  out.profile = options.profile.name;
+  out.profile = options.profile_name;
   const core::GridView world = scenario.world->view();
   std::unique_ptr<SimulatedRobot> robot =
       platform.open_simulator ? platform.open_simulator(world, scenario.frame, scenario.start, options.seed) : nullptr;
-  if (!robot) {
+  if (!robot || platform.clock == nullptr) {
     out.report.state = nav::NavState::fault;
-    out.report.reason = "this build has no simulator";
+    out.reason = "this build has no simulator";
     return out;
   }
   hal::RobotBase& base = robot->base();
   (void)base.connect(0);
-  auto navigator = std::make_unique<nav::Navigator>(base);
+  SimController controller;
+  controller.storage = std::make_unique<nav::NavigatorStorage<nav::kMaxMapSide>>();
+  controller.navigator = std::make_unique<nav::Navigator>(base, *controller.storage, *platform.clock);
+  nav::Navigator& navigator = *controller.navigator;
+  nav_host::RunRecorder recorder(options.trace ? [](const std::string& line) { std::fprintf(stderr, "  %s\n", line.c_str()); }
+                                               : std::function<void(const std::string&)>{});
   nav::NavigatorSetup setup;
   const core::GridView known = scenario.known->view();
   setup.known_map = &known;
@@ -51,18 +59,18 @@ SimOutcome run_scenario(const Platform& platform, const scenarios::Scenario& sce
   setup.start = scenario.start;
   setup.goal = scenario.goal;
   setup.profile = options.profile;
-  if (options.trace) setup.trace = [](const std::string& line) { std::fprintf(stderr, "  %s\n", line.c_str()); };
-  const std::string error = navigator->start(setup);
-  if (!error.empty()) {
+  setup.observer = &recorder;
+  const nav::StartError error = navigator.start(setup);
+  if (error != nav::StartError::none) {
     out.report.state = nav::NavState::fault;
-    out.report.reason = error;
+    out.reason = nav_host::describe(error, setup, controller.storage->max_side);
     return out;
   }
   std::uint64_t stalled_before = 0;
   bool in_contact = false;
   const float radius = base.description().body.radius_m;
   out.min_clearance_m = clearance(world, scenario.frame, robot->true_pose().position, radius);
-  while (!nav::is_terminal(navigator->step())) {
+  while (!nav::is_terminal(navigator.step())) {
     const std::uint64_t stalled = robot->contact_steps();
     const bool touching = stalled != stalled_before;
     if (touching && !in_contact) {
@@ -70,7 +78,7 @@ SimOutcome run_scenario(const Platform& platform, const scenarios::Scenario& sce
       if (options.trace) {
         const core::Pose2 t = robot->true_pose();
         std::fprintf(stderr, "  t=%7.2f contact in the ground truth at (%.2f, %.2f) heading %.0f deg\n",
-                     navigator->report().time_s, static_cast<double>(t.position.x()), static_cast<double>(t.position.y()),
+                     navigator.report().time_s, static_cast<double>(t.position.x()), static_cast<double>(t.position.y()),
                      static_cast<double>(t.heading) * 57.29577951308232);
       }
     }
@@ -78,12 +86,14 @@ SimOutcome run_scenario(const Platform& platform, const scenarios::Scenario& sce
     stalled_before = stalled;
     out.min_clearance_m = std::min(out.min_clearance_m, clearance(world, scenario.frame, robot->true_pose().position, radius));
   }
-  out.report = navigator->report();
+  out.report = navigator.report();
+  out.record = recorder.record();
+  out.reason = nav_host::describe(out.report.end);
   out.arrived = out.report.state == nav::NavState::arrived;
   out.unreachable = out.report.state == nav::NavState::unreachable;
   out.final_goal_error_m = static_cast<double>((robot->true_pose().position - scenario.goal).norm());
-  // The navigator outlives the robot only for its maps (a picture): it is not stepped again.
-  if (keep != nullptr) *keep = std::move(navigator);
+  // The controller outlives the robot only for its maps (a picture): it is not stepped again.
+  if (keep != nullptr) *keep = std::move(controller);
   return out;
 }
 

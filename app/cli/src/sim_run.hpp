@@ -2,9 +2,11 @@
 // One `fastnav sim` run: a scenario, the in-process simulator, the navigator, and what the
 // simulator's ground truth says of the run (collisions, clearance) beside the navigator's report.
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include "fastnav/cli/platform.hpp"
+#include "fastnav/nav_host/run_recorder.hpp"
 #include "fastnav/navigator/navigator.hpp"
 #include "fastnav/scenarios/scenario.hpp"
 
@@ -12,6 +14,8 @@ namespace fastnav::cli {
 
 struct SimOutcome {
   nav::NavReport report;
+  nav_host::RunRecord record;       ///< every cycle's place and time, every plan, every path
+  std::string reason;               ///< why it did not arrive (nav_host::describe), or why it did not start
   bool arrived = false;
   bool unreachable = false;
   std::uint32_t collisions = 0;     ///< contact episodes in the ground truth
@@ -22,13 +26,21 @@ struct SimOutcome {
 
 struct SimRunOptions {
   nav::Profile profile;
-  std::uint64_t seed = 1;  ///< sonar noise of the simulator
-  bool trace = false;      ///< print the navigator's events to stderr
+  std::string profile_name;  ///< the mode it was made from ("fastnav", "m1", "m2")
+  std::uint64_t seed = 1;    ///< sonar noise of the simulator
+  bool trace = false;        ///< print the navigator's events to stderr
 };
 
-/// Runs the navigator on the scenario to the end, on the platform's simulator. `occupancy_out`, when given, receives the
-/// navigator's sensed map for a picture (the navigator is kept alive through `keep`).
+/// A run's controller and its memory (the host allocates the storage object), kept past the
+/// run for a picture of its maps.
+struct SimController {
+  std::unique_ptr<nav::NavigatorStorage<nav::kMaxMapSide>> storage;
+  std::unique_ptr<nav::Navigator> navigator;
+};
+
+/// Runs the navigator on the scenario to the end, on the platform's simulator. `keep`, when
+/// given, receives the controller (its sensed map for a picture); it is not stepped again.
 SimOutcome run_scenario(const Platform& platform, const scenarios::Scenario& scenario, const SimRunOptions& options,
-                        std::unique_ptr<nav::Navigator>* keep = nullptr);
+                        SimController* keep = nullptr);
 
 }  // namespace fastnav::cli

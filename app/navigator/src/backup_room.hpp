@@ -2,7 +2,7 @@
 // How far the robot may back up. The rear is where a Pioneer 2DX has no sonars: it backs up
 // only where the rear sonars (when it has them) hear free room, or over ground it has just
 // covered, or at the start over the known map's free room.
-#include "cycle.hpp"
+#include "fastnav/navigator/detail/cycle.hpp"
 
 namespace fastnav::nav::detail {
 

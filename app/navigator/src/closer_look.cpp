@@ -1,26 +1,19 @@
-#include "closer_look.hpp"
+#include "fastnav/navigator/detail/closer_look.hpp"
 
 #include "fastnav/core/cost.hpp"
-#include "fastnav/navigator/capacity.hpp"
 
 namespace fastnav::nav::detail {
 
-CloserLook::CloserLook() = default;
-CloserLook::~CloserLook() = default;
-
-bool CloserLook::look(Route& route, SensedMap& sensed, const core::GridView& known, const core::GridFrame& frame,
-                      const core::CostmapParams& costs, core::CellXY start, core::CellXY goal, const core::Vec2& goal_m,
-                      float clear_radius_m, int max_looks) {
+bool CloserLook::look(Route& route, SensedMap& sensed, core::CostmapBase& known_costmap, const core::GridView& known,
+                      const core::GridFrame& frame, const core::CostmapParams& costs, core::CellXY start, core::CellXY goal,
+                      const core::Vec2& goal_m, float clear_radius_m, int max_looks) {
   if (count_ >= max_looks) return false;
-  if (!known_costmap_) {
-    known_costmap_ = std::make_unique<core::Costmap<kMaxMapSide, kMaxMapSide>>();
-    if (known_costmap_->reset(known, frame, costs) != core::CostmapStatus::ok) {
-      known_costmap_.reset();
-      return false;
-    }
+  if (!known_costmap_ready_) {
+    if (known_costmap.reset(known, frame, costs) != core::CostmapStatus::ok) return false;
+    known_costmap_ready_ = true;
   }
   core::PlanResult r;
-  const std::span<const core::CellXY> way = route.plan_once(known_costmap_->view(), start, goal, r);
+  const std::span<const core::CellXY> way = route.plan_once(known_costmap.view(), start, goal, r);
   if (r.status != core::PlanStatus::found) return false;  // the known map itself has no way
   const core::GridView now = sensed.costmap();
   bool cleared = false;

@@ -1,7 +1,7 @@
 #pragma once
 // The collision monitor (when the profile has it on): every command's arc swept by the
 // robot's disc on the costmap, the speed capped so it still stops before any lethal cell.
-#include "cycle.hpp"
+#include "fastnav/navigator/detail/cycle.hpp"
 
 namespace fastnav::nav::detail {
 

@@ -1,4 +1,4 @@
-#include "control.hpp"
+#include "fastnav/navigator/detail/control.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "escape.hpp"
+#include "fastnav/navigator/detail/escape.hpp"
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-#include "recovery.hpp"
+#include "fastnav/navigator/detail/recovery.hpp"
 
 #include <cmath>
 

@@ -1,46 +1,29 @@
-#include "sensed_map.hpp"
+#include "fastnav/navigator/detail/sensed_map.hpp"
 
 #include <algorithm>
 
 #include "fastnav/core/sonar.hpp"
-#include "fastnav/navigator/capacity.hpp"
 
 namespace fastnav::nav::detail {
-
-/// The grids are large (kMaxMapSide^2 cells each), so they live on the heap, once per map.
-struct MapStorage {
-  core::OccupancyGrid<kMaxMapSide, kMaxMapSide> occupancy;
-  core::Costmap<kMaxMapSide, kMaxMapSide> costmap;
-  core::CellList<1U << 14> occupancy_changes;
-  core::CellList<1U << 16> cost_changes;
-  core::CellList<1U << 16> pending;
-};
-
-SensedMap::SensedMap() : maps_(std::make_unique<MapStorage>()) {}
-SensedMap::~SensedMap() = default;
 
 bool SensedMap::reset(const core::GridView& known, const core::GridFrame& frame, const core::CostmapParams& costs,
                       const Profile& profile) {
   profile_ = &profile;
   frame_ = frame;
-  maps_->occupancy.reset(known.width, known.height);
-  maps_->occupancy.set_model(profile.sonar_model);
-  if (maps_->costmap.reset(known, frame, costs) != core::CostmapStatus::ok) return false;
-  pending_ = maps_->pending.span();
+  mem_.occupancy.reset(known.width, known.height);
+  mem_.occupancy.set_model(profile.sonar_model);
+  if (mem_.costmap.reset(known, frame, costs) != core::CostmapStatus::ok) return false;
+  pending_ = empty_list(mem_.pending);
   pending_.overflow = true;  // the first plan starts from scratch
-  contacts_.clear();
-  doubt_zones_.clear();
+  contact_count_ = 0;
+  doubt_count_ = 0;
   return true;
 }
 
-void SensedMap::plan_taken() noexcept { pending_ = maps_->pending.span(); }
-core::GridView SensedMap::costmap() const noexcept { return maps_->costmap.view(); }
-const core::OccupancyGridBase& SensedMap::occupancy() const noexcept { return maps_->occupancy; }
-
 core::CellSpan SensedMap::fold(const core::CellSpan& occupancy_changes) {
-  core::CellSpan costs = maps_->cost_changes.span();
+  core::CellSpan costs = empty_list(mem_.cost_changes);
   if (occupancy_changes.size == 0 && !occupancy_changes.overflow) return costs;
-  maps_->costmap.update(maps_->occupancy, occupancy_changes, costs);
+  mem_.costmap.update(mem_.occupancy, occupancy_changes, costs);
   for (std::uint32_t i = 0; i < costs.size; ++i) pending_.push(costs.data[i]);
   if (costs.overflow) pending_.overflow = true;
   return costs;
@@ -50,7 +33,7 @@ core::CellSpan SensedMap::sense(const core::Pose2& pose, const hal::RobotState& 
   const Profile& p = *profile_;
   core::SonarParams sonar;
   sonar.max_range_m = p.sonar_max_range_m;
-  core::CellSpan occ = maps_->occupancy_changes.span();
+  core::CellSpan occ = empty_list(mem_.occupancy_changes);
   const core::SonarRing& ring = robot.sonars;
   const std::size_t n = std::min<std::size_t>(state.sonar_count, ring.count);
   for (std::size_t i = 0; i < n; ++i) {
@@ -70,20 +53,26 @@ core::CellSpan SensedMap::sense(const core::Pose2& pose, const hal::RobotState& 
     }
     core::InverseSonarModel model = p.sonar_model;
     if (reading.echo && sample.range_m < p.near_echo_m) model.hit_fraction = p.near_hit_fraction;
-    maps_->occupancy.set_model(model);
-    maps_->occupancy.integrate(frame_, sensor, reading, cone, occ);
+    mem_.occupancy.set_model(model);
+    mem_.occupancy.integrate(frame_, sensor, reading, cone, occ);
   }
   // Where the robot stands is free by definition: an echo inside its own footprint (a sonar
   // too close to a wall to measure, a cone that grazes the body) must not close its start.
   // Cells whose centre lies under the body: what the robot touches has its face outside it.
   // (A bumper's contact cells lie beyond the body's edge: untouched.)
-  maps_->occupancy.forget_disc(frame_, pose.position, robot.body.radius_m, occ);
+  mem_.occupancy.forget_disc(frame_, pose.position, robot.body.radius_m, occ);
   return fold(occ);
+}
+
+void SensedMap::keep_contact(core::CellXY c) noexcept {
+  const std::span<const core::CellXY> kept = mem_.contacts.first(contact_count_);
+  const bool known = std::any_of(kept.begin(), kept.end(), [&](core::CellXY k) { return k.x == c.x && k.y == c.y; });
+  if (!known && contact_count_ < mem_.contacts.size()) mem_.contacts[contact_count_++] = c;
 }
 
 void SensedMap::mark_contact(const core::Pose2& pose, const hal::RobotState& state, float radius_m) {
   // The contact lies on the bumper side, at the robot's edge: mark the cells there.
-  core::CellSpan occ = maps_->occupancy_changes.span();
+  core::CellSpan occ = empty_list(mem_.occupancy_changes);
   const bool front = state.front_bumpers != 0 || (state.rear_bumpers == 0 && state.left_wheel_mps + state.right_wheel_mps >= 0.0F);
   // The bumper ring spans +-90 degrees; mark the arc in front of the pressed side, one cell
   // deep past the robot's edge (the obstacle's face).
@@ -92,24 +81,25 @@ void SensedMap::mark_contact(const core::Pose2& pose, const hal::RobotState& sta
     for (const float depth : {0.04F, 0.12F}) {
       const core::Vec2 at = pose.position + (radius_m + depth) * core::direction(a);
       const core::CellXY c = frame_.cell_of(at);
-      maps_->occupancy.mark_occupied(c, occ);
-      contacts_.push_back(c);
+      mem_.occupancy.mark_occupied(c, occ);
+      keep_contact(c);
     }
   }
   (void)fold(occ);
 }
 
 void SensedMap::forget_around(const core::Vec2& centre, float radius_m) {
-  core::CellSpan occ = maps_->occupancy_changes.span();
-  maps_->occupancy.forget_disc(frame_, centre, radius_m, occ);
-  // What a bumper touched is no sonar's guess: it stays.
-  for (const core::CellXY c : contacts_) maps_->occupancy.mark_occupied(c, occ);
+  core::CellSpan occ = empty_list(mem_.occupancy_changes);
+  mem_.occupancy.forget_disc(frame_, centre, radius_m, occ);
+  // What a bumper touched is no sonar's guess: it stays (a cell marked twice changes once).
+  for (const core::CellXY c : mem_.contacts.first(contact_count_)) mem_.occupancy.mark_occupied(c, occ);
   (void)fold(occ);
 }
 
 bool SensedMap::in_doubt(const core::Vec2& point, float range_m) const {
   if (range_m <= profile_->closer_look_range_m) return false;
-  return std::any_of(doubt_zones_.begin(), doubt_zones_.end(), [&](const DoubtZone& z) {
+  const auto zones = std::span<const DoubtZone>(doubt_zones_).first(doubt_count_);
+  return std::any_of(zones.begin(), zones.end(), [&](const DoubtZone& z) {
     return (point - z.centre).squaredNorm() <= z.radius_m * z.radius_m;
   });
 }

@@ -4,17 +4,27 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "fastnav/hal/forwarding_base.hpp"
 #include "fastnav/host_sim/simulated_base.hpp"
 #include "fastnav/host_sim/model/world.hpp"
+#include "fastnav/nav_host/profiles.hpp"
+#include "fastnav/nav_host/run_recorder.hpp"
+#include "fastnav/nav_host/texts.hpp"
 #include "fastnav/navigator/navigator.hpp"
 #include "fastnav/pioneer/robot_table.hpp"
+#include "fastnav_test/steady_clock.hpp"
 
 namespace {
 
 using namespace fastnav;
 using nav::NavState;
+
+/// The rooms of these tests: up to 9.6 m a side at 10 cm.
+using Storage = nav::NavigatorStorage<96>;
+const test::SteadyClock kClock;
+std::unique_ptr<Storage> new_storage() { return std::make_unique<Storage>(); }
 
 void box(host_sim::World& w, float x0, float y0, float x1, float y1) {
   const core::GridFrame& f = w.frame();
@@ -26,14 +36,14 @@ void box(host_sim::World& w, float x0, float y0, float x1, float y1) {
 /// A known map (a room) and a world that may hold more, a simulated robot and a navigator.
 struct Run {
   explicit Run(const char* profile_name = "fastnav", float w = 8.0F, float h = 6.0F)
-      : known(host_sim::World::room(w, h)), world(host_sim::World::room(w, h)), profile(*nav::named_profile(profile_name)) {}
+      : known(host_sim::World::room(w, h)), world(host_sim::World::room(w, h)), profile(*nav_host::named_profile(profile_name)) {}
 
   NavState go(core::Pose2 start, core::Vec2 goal) {
     host_sim::SimulatedBaseOptions options;
     options.robot = robot;
     base = std::make_unique<host_sim::SimulatedBase>(world, start, options);
     REQUIRE(base->connect(0) == hal::BaseStatus::ok);
-    navigator = std::make_unique<nav::Navigator>(*base);
+    navigator = std::make_unique<nav::Navigator>(*base, *storage, kClock);
     nav::NavigatorSetup setup;
     const core::GridView view = known.view();
     setup.known_map = &view;
@@ -41,8 +51,8 @@ struct Run {
     setup.start = start;
     setup.goal = goal;
     setup.profile = profile;
-    setup.trace = [this](const std::string& line) { log += line + "\n"; };
-    REQUIRE(navigator->start(setup).empty());
+    setup.observer = &recorder;
+    REQUIRE(navigator->start(setup) == nav::StartError::none);
     return navigator->run();
   }
   float distance_to(core::Vec2 goal) const { return (base->model().true_pose().position - goal).norm(); }
@@ -51,8 +61,11 @@ struct Run {
   nav::Profile profile;
   pioneer::RobotParams robot = pioneer::pioneer_2dx();  ///< the model driven (p2dx.p: front and rear rings)
   std::unique_ptr<host_sim::SimulatedBase> base;
+  std::unique_ptr<Storage> storage = new_storage();
   std::unique_ptr<nav::Navigator> navigator;
   std::string log;  ///< the navigator's trace, shown when a check fails
+  nav_host::RunRecorder recorder{[this](const std::string& line) { log += line + "\n"; }};
+  const std::vector<core::Vec2>& trajectory() const { return recorder.record().trajectory; }
 };
 
 }  // namespace
@@ -82,7 +95,7 @@ TEST_CASE("navigator: a box the map lacks: sensed, replanned around, no contact"
   CHECK(r.distance_to(goal) < r.profile.goal_tolerance_m + 0.05F);
   // It went round: some point of the trajectory is well off the straight line.
   float off = 0.0F;
-  for (const core::Vec2& p : rep.trajectory) off = std::max(off, std::fabs(p.y() - 3.0F));
+  for (const core::Vec2& p : r.trajectory()) off = std::max(off, std::fabs(p.y() - 3.0F));
   CHECK(off > 0.6F);
 }
 
@@ -93,10 +106,10 @@ TEST_CASE("navigator: a goal walled off by boxes the map lacks is reported unrea
   box(r.world, 5.0F, 5.0F, 5.3F, 6.0F);
   CHECK(r.go({{1.5F, 3.0F}, 0.0F}, {6.5F, 3.0F}) == NavState::unreachable);
   const nav::NavReport& rep = r.navigator->report();
-  CHECK_FALSE(rep.reason.empty());
+  CHECK(rep.end.cause != nav::EndCause::none);
   CHECK(rep.time_s < static_cast<double>(r.profile.max_time_s));
   CHECK(r.base->model().velocity_mps() == Approx(0.0F).margin(0.02F));
-  INFO(rep.reason);
+  INFO(nav_host::describe(rep.end));
   CHECK(r.base->model().true_pose().position.x() < 5.0F);
 }
 
@@ -119,7 +132,7 @@ TEST_CASE("navigator: after a contact it backs up only over ground it has covere
   (void)r.go({{1.0F, 3.0F}, 0.0F}, {4.0F, 3.0F});
   INFO(r.log);
   REQUIRE(r.log.find("recover: stalled against an obstacle") != std::string::npos);
-  const std::vector<core::Vec2>& t = r.navigator->report().trajectory;
+  const std::vector<core::Vec2>& t = r.trajectory();
   REQUIRE(t.size() > 35);
   // The contact comes at x = 1.15 after 1 s, the backup is over by 3.5 s. A full 0.3 m backup
   // would put the back edge into the box behind; over covered ground it ends near the start.
@@ -139,7 +152,7 @@ TEST_CASE("navigator: with rear sonars a backup goes as far as they hear free, a
     INFO(r.log);
     INFO("box behind: " << box_behind);
     REQUIRE(r.log.find("recover: stalled against an obstacle") != std::string::npos);
-    const std::vector<core::Vec2>& t = r.navigator->report().trajectory;
+    const std::vector<core::Vec2>& t = r.trajectory();
     REQUIRE(t.size() > 45);
     float min_x = 1e9F;
     for (std::size_t i = 0; i < 45; ++i) min_x = std::min(min_x, t[i].x());  // the backup ends by 4.5 s
@@ -158,7 +171,7 @@ TEST_CASE("navigator: at the start it turns on the spot to face its path before 
     Run r(name);
     r.base = std::make_unique<host_sim::SimulatedBase>(r.world, core::Pose2{{1.5F, 3.0F}, core::kPi / 2.0F});
     REQUIRE(r.base->connect(0) == hal::BaseStatus::ok);
-    r.navigator = std::make_unique<nav::Navigator>(*r.base);
+    r.navigator = std::make_unique<nav::Navigator>(*r.base, *r.storage, kClock);
     nav::NavigatorSetup setup;
     const core::GridView view = r.known.view();
     setup.known_map = &view;
@@ -166,7 +179,7 @@ TEST_CASE("navigator: at the start it turns on the spot to face its path before 
     setup.start = {{1.5F, 3.0F}, core::kPi / 2.0F};  // facing north, the goal due east
     setup.goal = {6.5F, 3.0F};
     setup.profile = r.profile;
-    REQUIRE(r.navigator->start(setup).empty());
+    REQUIRE(r.navigator->start(setup) == nav::StartError::none);
     float heading_when_moving = 0.0F;
     for (int i = 0; i < 300 && !nav::is_terminal(r.navigator->step()); ++i) {
       const core::Pose2 t = r.base->model().true_pose();
@@ -211,7 +224,8 @@ class FailingBase final : public hal::RobotBase {
 TEST_CASE("navigator: a link that stays down ends the run as a fault, with the robot told to stop") {
   const host_sim::World known = host_sim::World::room(8.0F, 6.0F);
   FailingBase robot;
-  nav::Navigator navigator(robot);
+  const auto storage = new_storage();
+  nav::Navigator navigator(robot, *storage, kClock);
   nav::NavigatorSetup setup;
   const core::GridView view = known.view();
   setup.known_map = &view;
@@ -219,27 +233,37 @@ TEST_CASE("navigator: a link that stays down ends the run as a fault, with the r
   setup.start = {{1.5F, 3.0F}, 0.0F};
   setup.goal = {6.5F, 3.0F};
   setup.profile.link_fault_timeout_s = 0.2F;
-  REQUIRE(navigator.start(setup).empty());
+  REQUIRE(navigator.start(setup) == nav::StartError::none);
   CHECK(navigator.run() == NavState::fault);
-  CHECK(navigator.report().reason.find("link") != std::string::npos);
+  CHECK(navigator.report().end.cause == nav::EndCause::link_lost);
+  CHECK(nav_host::describe(navigator.report().end).find("link") != std::string::npos);
   CHECK(robot.stops >= 1);
 }
 
 TEST_CASE("navigator: bad set-ups are refused with a reason") {
   const host_sim::World known = host_sim::World::room(8.0F, 6.0F);
   FailingBase robot;
-  nav::Navigator navigator(robot);
+  const auto storage = new_storage();
+  nav::Navigator navigator(robot, *storage, kClock);
   nav::NavigatorSetup setup;
-  CHECK_FALSE(navigator.start(setup).empty());  // no map
+  CHECK(navigator.start(setup) == nav::StartError::no_map);
   const core::GridView view = known.view();
   setup.known_map = &view;
   setup.frame = known.frame();
   setup.start = {{1.5F, 3.0F}, 0.0F};
   setup.goal = {60.0F, 3.0F};
-  CHECK(navigator.start(setup).find("goal") != std::string::npos);
+  CHECK(navigator.start(setup) == nav::StartError::goal_outside);
   setup.goal = {6.0F, 3.0F};
   setup.start = {{-1.0F, 3.0F}, 0.0F};
-  CHECK(navigator.start(setup).find("start") != std::string::npos);
+  CHECK(navigator.start(setup) == nav::StartError::start_outside);
+  const host_sim::World large = host_sim::World::room(12.0F, 6.0F);  // 120 cells: over the storage's 96
+  const core::GridView large_view = large.view();
+  setup.known_map = &large_view;
+  setup.frame = large.frame();
+  setup.start = {{1.5F, 3.0F}, 0.0F};
+  CHECK(navigator.start(setup) == nav::StartError::map_too_large);
+  CHECK(nav_host::describe(nav::StartError::map_too_large, setup, storage->max_side) ==
+        "map of 120 x 60 cells is over the controller's 96 x 96");
 }
 
 TEST_CASE("navigator: odometry that does not start at zero (a robot driven before the run)") {
@@ -254,14 +278,15 @@ TEST_CASE("navigator: odometry that does not start at zero (a robot driven befor
   (void)base.stop();
   for (int i = 0; i < 20; ++i) (void)base.poll(s, 0);
   REQUIRE(s.odometry.position.norm() > 0.5F);
-  nav::Navigator navigator(base);
+  const auto storage = new_storage();
+  nav::Navigator navigator(base, *storage, kClock);
   nav::NavigatorSetup setup;
   const core::GridView view = known.view();
   setup.known_map = &view;
   setup.frame = known.frame();
   setup.start = base.model().true_pose();  // where the operator says the robot stands
   setup.goal = {6.5F, 3.0F};
-  REQUIRE(navigator.start(setup).empty());
+  REQUIRE(navigator.start(setup) == nav::StartError::none);
   CHECK(navigator.run() == NavState::arrived);
   CHECK((base.model().true_pose().position - setup.goal).norm() < 0.15F);
 }
@@ -340,7 +365,7 @@ TEST_CASE("navigator: echoes inside the robot's own footprint never close its st
   r.base = std::make_unique<host_sim::SimulatedBase>(r.world, start);
   REQUIRE(r.base->connect(0) == hal::BaseStatus::ok);
   ShortEchoBase robot(*r.base);
-  nav::Navigator navigator(robot);
+  nav::Navigator navigator(robot, *r.storage, kClock);
   nav::NavigatorSetup setup;
   const core::GridView view = r.known.view();
   setup.known_map = &view;
@@ -348,7 +373,7 @@ TEST_CASE("navigator: echoes inside the robot's own footprint never close its st
   setup.start = start;
   setup.goal = {2.0F, 3.0F};
   setup.profile = r.profile;
-  REQUIRE(navigator.start(setup).empty());
+  REQUIRE(navigator.start(setup) == nav::StartError::none);
   // The sonars hear echoes inside the body: no cell under the footprint turns occupied.
   auto lethal_under_robot = [&] {
     int n = 0;

@@ -3,15 +3,18 @@
 // which motion a recovery starts with.
 #include <catch2/catch.hpp>
 
+#include <memory>
 #include <vector>
 
 #include "backup_room.hpp"
-#include "cycle.hpp"
+#include "fastnav/navigator/detail/cycle.hpp"
 #include "fastnav/core/cost.hpp"
 #include "fastnav/core/grid.hpp"
-#include "progress.hpp"
-#include "recovery.hpp"
-#include "route.hpp"
+#include "fastnav/navigator/detail/progress.hpp"
+#include "fastnav/navigator/detail/recovery.hpp"
+#include "fastnav/navigator/detail/route.hpp"
+#include "fastnav/navigator/storage.hpp"
+#include "fastnav_test/steady_clock.hpp"
 
 namespace {
 
@@ -35,7 +38,7 @@ struct World {
   core::Grid<kSide, kSide> grid;
   core::GridView view{};
   core::GridFrame frame{};
-  nav::Profile profile = *nav::named_profile("fastnav");
+  nav::Profile profile{};  // the default profile ("fastnav")
   core::RobotDescription robot{};
   core::Pose2 pose{core::Vec2{2.0F, 2.0F}, 0.0F};
   hal::RobotState state{};
@@ -61,7 +64,9 @@ TEST_CASE("parts: progress restarts its clock on progress and times out without 
 
 TEST_CASE("parts: the route adopts a plan, keeps it against a periodic plan that is no better, and answers for it") {
   World w;
-  nav::detail::Route route;
+  const test::SteadyClock clock;
+  const auto storage = std::make_unique<nav::NavigatorStorage<kSide>>();
+  nav::detail::Route route(*storage, clock);
   route.reset(false, w.frame);
   core::CellList<64> pending;
   core::CellSpan none = pending.span();

@@ -5,51 +5,48 @@
 // periodically, with hysteresis), follows the path, limits speed near obstacles, and recovers
 // when the robot stalls or is boxed in, until it arrives or shows the goal cannot be reached.
 // It talks to the robot through hal::RobotBase only: a real Pioneer and the simulator are alike.
+// Under the core's rules (it is flashed): no heap, no exceptions, no OS; its memory is a
+// NavigatorStorage the composition root owns, its time a hal::Clock and the robot's stamps.
 #include <cstdint>
-#include <functional>
-#include <memory>
-#include <string>
-#include <vector>
+#include <optional>
+#include <span>
 
 #include "fastnav/core/geometry.hpp"
 #include "fastnav/core/grid.hpp"
+#include "fastnav/core/robot.hpp"
 #include "fastnav/hal/robot_base.hpp"
+#include "fastnav/hal/time.hpp"
 #include "fastnav/navigator/capacity.hpp"
+#include "fastnav/navigator/detail/closer_look.hpp"
+#include "fastnav/navigator/detail/control.hpp"
+#include "fastnav/navigator/detail/cycle.hpp"
+#include "fastnav/navigator/detail/progress.hpp"
+#include "fastnav/navigator/detail/recovery.hpp"
+#include "fastnav/navigator/detail/route.hpp"
+#include "fastnav/navigator/detail/sensed_map.hpp"
+#include "fastnav/navigator/detail/trail.hpp"
+#include "fastnav/navigator/events.hpp"
 #include "fastnav/navigator/profile.hpp"
+#include "fastnav/navigator/storage.hpp"
 
 namespace fastnav::nav {
 
-enum class NavState : std::uint8_t {
-  idle,         ///< not started
-  plan,         ///< planning the first path
-  follow,       ///< following the path
-  replan,       ///< the path is being replaced (a change touched it, or periodically)
-  recover,      ///< backing up, turning to look around, clearing the local map
-  arrived,      ///< within the goal tolerance, stopped (terminal)
-  unreachable,  ///< the goal cannot be reached; `report().reason` says why (terminal)
-  fault,        ///< the robot link failed or the run timed out; the robot was stopped (terminal)
-};
-const char* to_string(NavState s) noexcept;
-constexpr bool is_terminal(NavState s) noexcept {
-  return s == NavState::arrived || s == NavState::unreachable || s == NavState::fault;
-}
-
-/// What the run did, for tables, JSON and pictures.
+/// What the run did, bounded: counters, the end and the compute-time extremes. The long report
+/// (every cycle, every path) is the host's, built from the observer's calls (app/nav_host).
 struct NavReport {
   NavState state = NavState::idle;
-  std::string reason;                   ///< for unreachable and fault
+  EndReason end{};                      ///< for unreachable and fault
   double time_s = 0.0;                  ///< robot time from start to the end (state stamps)
   double path_length_m = 0.0;           ///< distance driven (odometry)
-  std::uint32_t replans = 0;            ///< plans after the first
+  std::uint32_t replans = 0;            ///< paths adopted after the first
   std::uint32_t recoveries = 0;
   std::uint32_t cycles = 0;
+  std::uint32_t plans = 0;              ///< plan calls
+  std::uint32_t paths = 0;              ///< paths adopted
   /// Profile values lowered to the robot's own limits at the start.
   ProfileClamps profile_clamped;
-  std::vector<double> cycle_us;          ///< compute time of each cycle (sense, costmap, plan, follow)
-  std::vector<double> replan_us;         ///< time of each plan call
-  std::vector<std::uint32_t> replan_expansions;
-  std::vector<core::Vec2> trajectory;    ///< map-frame positions, one per cycle
-  std::vector<std::vector<core::Vec2>> paths;  ///< every path adopted, in map coordinates
+  hal::Micros last_cycle_us = 0, max_cycle_us = 0;  ///< compute time of a cycle (sense, costmap, plan, follow)
+  hal::Micros max_plan_us = 0;                      ///< the longest plan call
 };
 
 struct NavigatorSetup {
@@ -58,39 +55,86 @@ struct NavigatorSetup {
   core::Pose2 start{};                        ///< where the robot stands in the map at odometry 0
   core::Vec2 goal = core::Vec2::Zero();
   Profile profile{};
-  /// Called with one line per event (plans, recoveries, the end), for logs; may be empty.
-  std::function<void(const std::string&)> trace;
+  /// Told of every event and cycle (for logs and long reports); may be null.
+  NavObserver* observer = nullptr;
 };
-
-class NavigatorImpl;
 
 class Navigator {
  public:
-  /// The robot must be connected. Allocates its maps here (up to kMaxMapSide a side).
-  explicit Navigator(hal::RobotBase& robot);
-  ~Navigator();
+  /// The robot must be connected. `storage` (the maps, planners and buffers: up to its
+  /// max_side a side) and `clock` (compute times, the link's silence) must outlive the
+  /// navigator; one navigator uses a storage at a time. O(1); allocates nothing.
+  Navigator(hal::RobotBase& robot, NavigatorStorageBase& storage, const hal::Clock& clock) noexcept;
   Navigator(const Navigator&) = delete;
   Navigator& operator=(const Navigator&) = delete;
 
-  /// Takes the map, the start and the goal; empty string on success, else why not (a map too
-  /// large, a start or goal outside it). Enables the motors. Starts the run at state `plan`.
-  std::string start(const NavigatorSetup& setup);
+  /// Takes the map, the start and the goal; StartError::none on success, else why not (a map
+  /// larger than the storage, a start or goal outside it). Enables the motors. Starts the run
+  /// at state `plan`. O(cells x inflation area) for the costmap; allocates nothing.
+  StartError start(const NavigatorSetup& setup);
   /// One control cycle: waits for the robot's next state (at most ~2 SIP periods), then
-  /// senses, plans and commands. Returns the state after the cycle.
+  /// senses, plans and commands. Returns the state after the cycle. O(sensing + a plan's
+  /// search + the path); allocates nothing.
   NavState step();
-  /// Steps until a terminal state; the robot is stopped at the end.
+  /// Steps until a terminal state; the robot is stopped at the end. Allocates nothing.
   NavState run();
 
-  NavState state() const noexcept;
-  const NavReport& report() const noexcept;
-  /// The controller's sensed occupancy (for pictures), and its current costmap.
-  const core::OccupancyGridBase& occupancy() const noexcept;
-  core::GridView costmap() const noexcept;
-  /// The robot's pose in the map, as the controller believes it.
-  core::Pose2 pose() const noexcept;
+  NavState state() const noexcept { return report_.state; }
+  const NavReport& report() const noexcept { return report_; }
+  /// The controller's sensed occupancy (for pictures), and its current costmap. O(1).
+  const core::OccupancyGridBase& occupancy() const noexcept { return sensed_.occupancy(); }
+  core::GridView costmap() const noexcept { return sensed_.costmap(); }
+  /// The robot's pose in the map, as the controller believes it. O(1).
+  core::Pose2 pose() const noexcept { return pose_; }
+  /// The path being followed, in map metres (empty before the first). O(1).
+  std::span<const core::Vec2> path() const noexcept { return route_.metres(); }
 
  private:
-  std::unique_ptr<NavigatorImpl> impl_;
+  detail::Cycle cycle() const {
+    return detail::Cycle{setup_.profile, robot_model_, setup_.frame, *setup_.known_map, sensed_.costmap(),
+                         pose_, state_, report_.path_length_m, trail_.positions()};
+  }
+  void sense();
+  void plan(bool periodic);
+  void follow();
+  void start_recovery(RecoveryKind kind);
+  bool look_closer(core::CellXY start);
+  void recover();
+  void finish(NavState s, const EndReason& reason);
+  core::CostmapParams costmap_params() const { return setup_.profile.costmap_for(robot_model_.body.radius_m); }
+  float distance_to_goal() const { return (setup_.goal - pose_.position).norm(); }
+  hal::Micros now() const { return state_.stamp_us; }
+  void command(float v, float w) { (void)robot_.set_velocity(v, w); }
+  void command(const detail::Motion& m) { command(m.v_mps, m.w_radps); }
+  /// An event of `kind` at this cycle's time and place, for the caller to fill in and emit().
+  NavEvent event(NavEventKind kind) const;
+  void emit(const NavEvent& e) {
+    if (setup_.observer != nullptr) setup_.observer->on_event(e);
+  }
+
+  hal::RobotBase& robot_;
+  NavigatorStorageBase& storage_;
+  const hal::Clock& clock_;
+  detail::SensedMap sensed_;
+  detail::Route route_;
+  detail::CloserLook closer_look_;
+  detail::Trail trail_;
+  NavigatorSetup setup_{};
+  core::RobotDescription robot_model_{};  ///< the robot's body, ring and limits, from the base
+  std::optional<detail::Control> control_;
+  NavReport report_{};
+  core::CellXY goal_cell_{};
+  core::Pose2 pose_{};
+  hal::RobotState state_{};
+  hal::Micros first_stamp_ = -1, last_stamp_ = -1, last_plan_us_ = 0;
+  core::Pose2 odometry_origin_{};  ///< the odometry when the run started (a robot's counters need not be 0)
+  hal::Micros last_ok_poll_ = 0;   ///< on clock_
+  detail::Progress progress_;
+  detail::Recovery recovery_;
+  bool no_path_recovered_ = false;
+  NavState ending_ = NavState::idle;  ///< a terminal state waiting for the robot to stop
+  EndReason ending_reason_{};
+  hal::Micros ending_since_ = 0;
 };
 
 }  // namespace fastnav::nav

@@ -1,13 +1,10 @@
 #pragma once
 // A navigation profile: every parameter of the controller, with the paper's two modes as named
 // profiles. M1: sonar decision distance 50 mm, no action limiters; M2: 225 mm, limiters on.
-// "fastnav" (the default) uses every echo the sonars give and the limiters.
+// "fastnav" (the default) uses every echo the sonars give and the limiters. A plain value:
+// the names, and the parameters by key, are the host's (app/nav_host/profiles.hpp).
 #include <array>
 #include <cstdint>
-#include <map>
-#include <optional>
-#include <string>
-#include <vector>
 
 #include "fastnav/core/costmap.hpp"
 #include "fastnav/core/geometry.hpp"
@@ -17,7 +14,6 @@
 namespace fastnav::nav {
 
 struct Profile {
-  std::string name = "fastnav";
   // --- sensing ---
   /// An echo counts as an obstacle only within the robot's radius plus this (the paper's
   /// "sensors distance parameter"); farther echoes still clear the space before them.
@@ -118,15 +114,4 @@ struct ProfileClamps {
 /// Lowers the profile's speeds, turn rate and accelerations to what the robot can do (a limit
 /// of 0 is unknown and bounds nothing), and says which. O(1); allocates nothing.
 ProfileClamps clamp_to_robot(Profile& profile, const core::MotionLimits& limits) noexcept;
-/// "max_speed_mps 1.5 -> 1 (the robot's maximum speed)", for logs and reports (host code).
-std::string to_string(const ProfileClamp& clamp);
-
-/// "fastnav", "m1" or "m2"; nothing for another name.
-std::optional<Profile> named_profile(const std::string& name);
-/// The names of the settable parameters, for help texts.
-std::string profile_parameter_names();
-/// Sets one parameter by name ("max_speed_mps", "action_limiters", ...); the error text is
-/// empty on success and names the key or the bad value otherwise.
-std::string set_parameter(Profile& profile, const std::string& key, const std::string& value);
-
 }  // namespace fastnav::nav

@@ -1,9 +1,9 @@
 #include <catch2/catch.hpp>
 
-#include "fastnav/navigator/profile.hpp"
+#include "fastnav/nav_host/profiles.hpp"
 
-using fastnav::nav::named_profile;
-using fastnav::nav::set_parameter;
+using fastnav::nav_host::named_profile;
+using fastnav::nav_host::set_parameter;
 
 TEST_CASE("profile: the paper's modes and the default") {
   const auto m1 = named_profile("m1"), m2 = named_profile("m2"), d = named_profile("fastnav");
@@ -35,4 +35,9 @@ TEST_CASE("profile: every parameter can be overridden by name, bad values are re
   CHECK_FALSE(set_parameter(p, "action_limiters", "maybe").empty());
   CHECK(set_parameter(p, "warp_drive", "1").find("unknown parameter 'warp_drive'") == 0);
   CHECK(p.max_speed_mps == Approx(0.3F));  // refused values change nothing
+}
+
+TEST_CASE("profile: a value clamped to the robot reads as the key, both values and the bound") {
+  fastnav::nav::ProfileClamp clamp{"max_speed_mps", "maximum speed", 1.5F, 1.0F};
+  CHECK(fastnav::nav_host::to_string(clamp) == "max_speed_mps 1.5 -> 1 (the robot's maximum speed)");
 }

@@ -4,11 +4,12 @@
 // navigator's decision; this part only drives one.
 #include <cstdint>
 
-#include "cycle.hpp"
+#include "fastnav/navigator/detail/cycle.hpp"
+#include "fastnav/navigator/events.hpp"
 
 namespace fastnav::nav::detail {
 
-enum class RecoveryKind : std::uint8_t { contact, no_progress, no_path };
+using nav::RecoveryKind;  ///< what started a recovery (events.hpp)
 
 class Recovery {
  public:

@@ -2,9 +2,10 @@
 // What the controller knows of the world: the known map folded with what the sonars and the
 // bumpers found, as an occupancy grid and the costmap planned on, with the cost changes the
 // next plan must take in. One job: keep these maps true to the readings.
+#include <array>
+#include <cstddef>
 #include <cstdint>
-#include <memory>
-#include <vector>
+#include <span>
 
 #include "fastnav/core/costmap.hpp"
 #include "fastnav/core/geometry.hpp"
@@ -13,16 +14,22 @@
 #include "fastnav/core/robot.hpp"
 #include "fastnav/hal/robot_base.hpp"
 #include "fastnav/navigator/profile.hpp"
+#include "fastnav/navigator/storage.hpp"
 
 namespace fastnav::nav::detail {
 
-/// The grids, sized for the largest map the controller takes (capacity.hpp).
-struct MapStorage;
+/// Places a closer look forgets along the known way (the goal comes on top).
+inline constexpr std::size_t kMaxDoubtZones = 8;
+
+/// An empty change list over `cells`. O(1).
+inline core::CellSpan empty_list(std::span<core::CellXY> cells) noexcept {
+  return core::CellSpan{cells.data(), static_cast<std::uint32_t>(cells.size()), 0, false};
+}
 
 class SensedMap {
  public:
-  SensedMap();
-  ~SensedMap();
+  /// Works on the storage's occupancy grid, costmap and change lists. O(1).
+  explicit SensedMap(NavigatorStorageBase& storage) noexcept : mem_(storage) {}
   SensedMap(const SensedMap&) = delete;
   SensedMap& operator=(const SensedMap&) = delete;
 
@@ -38,17 +45,20 @@ class SensedMap {
   /// inflation area).
   core::CellSpan sense(const core::Pose2& pose, const hal::RobotState& state, const core::RobotDescription& robot);
   /// A bumper was pressed (or the wheels stalled): marks the arc on the pressed side, one cell
-  /// deep past the body's edge, and keeps those cells as contacts (no sonar clears them).
+  /// deep past the body's edge, and keeps those cells as contacts (no sonar clears them; at
+  /// most the storage's contact capacity, the oldest kept). O(18 x contacts).
   void mark_contact(const core::Pose2& pose, const hal::RobotState& state, float radius_m);
   /// Forgets what the sonars found within `radius_m` of `centre` (contacts stay).
   void forget_around(const core::Vec2& centre, float radius_m);
 
   /// A place where a closer look forgot what was sensed: only echoes from within the profile's
   /// closer_look_range_m may mark there again, so a far oblique echo cannot close the way
-  /// before the robot has come to look.
-  void add_doubt_zone(const core::Vec2& centre, float radius_m) { doubt_zones_.push_back({centre, radius_m}); }
-  void clear_doubt_zones() { doubt_zones_.clear(); }
-  std::size_t doubt_zones() const { return doubt_zones_.size(); }
+  /// before the robot has come to look. Beyond kMaxDoubtZones + 1 zones: ignored. O(1).
+  void add_doubt_zone(const core::Vec2& centre, float radius_m) noexcept {
+    if (doubt_count_ < doubt_zones_.size()) doubt_zones_[doubt_count_++] = DoubtZone{centre, radius_m};
+  }
+  void clear_doubt_zones() noexcept { doubt_count_ = 0; }
+  std::size_t doubt_zones() const noexcept { return doubt_count_; }
   /// An echo at `point` from `range_m` away falls in a doubt zone and is too far to mark
   /// there (pass kNoRange to ask about a place). O(zones).
   bool in_doubt(const core::Vec2& point, float range_m) const;
@@ -57,26 +67,28 @@ class SensedMap {
   /// The cost changes since the last plan (D* Lite repairs from them); overflowed: plan from
   /// scratch. `plan_taken()` empties them once a plan used them.
   core::CellSpan& pending() noexcept { return pending_; }
-  void plan_taken() noexcept;
+  void plan_taken() noexcept { pending_ = empty_list(mem_.pending); }
 
-  core::GridView costmap() const noexcept;
-  const core::OccupancyGridBase& occupancy() const noexcept;
+  core::GridView costmap() const noexcept { return mem_.costmap.view(); }
+  const core::OccupancyGridBase& occupancy() const noexcept { return mem_.occupancy; }
 
  private:
   /// Folds occupancy changes into the costmap and keeps the cost changes for the next plan;
   /// returns them. O(changes * inflation area).
   core::CellSpan fold(const core::CellSpan& occupancy_changes);
+  void keep_contact(core::CellXY c) noexcept;
 
   struct DoubtZone {
     core::Vec2 centre;
     float radius_m;
   };
-  std::unique_ptr<MapStorage> maps_;
+  NavigatorStorageBase& mem_;
   const Profile* profile_ = nullptr;
   core::GridFrame frame_{};
   core::CellSpan pending_{};
-  std::vector<core::CellXY> contacts_;  ///< cells a bumper found occupied
-  std::vector<DoubtZone> doubt_zones_;
+  std::size_t contact_count_ = 0;  ///< distinct cells in mem_.contacts
+  std::array<DoubtZone, kMaxDoubtZones + 1> doubt_zones_{};
+  std::size_t doubt_count_ = 0;
 };
 
 }  // namespace fastnav::nav::detail

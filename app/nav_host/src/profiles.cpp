@@ -1,0 +1,164 @@
+#include "fastnav/nav_host/profiles.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <map>
+
+namespace fastnav::nav_host {
+namespace {
+
+using nav::Profile;
+
+using Setter = std::function<std::string(Profile&, const std::string&)>;
+
+std::optional<double> number(const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+std::string range_error(const std::string& text, double lo, double hi) {
+  return "'" + text + "' is not a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+}
+
+Setter real(float Profile::*field, double lo, double hi) {
+  return [field, lo, hi](Profile& p, const std::string& text) -> std::string {
+    const auto v = number(text);
+    if (!v || *v < lo || *v > hi) return range_error(text, lo, hi);
+    p.*field = static_cast<float>(*v);
+    return {};
+  };
+}
+
+/// A field of one of the profile's parameter structs.
+template <class Part>
+Setter real(Part Profile::*part, float Part::*field, double lo, double hi) {
+  return [part, field, lo, hi](Profile& p, const std::string& text) -> std::string {
+    const auto v = number(text);
+    if (!v || *v < lo || *v > hi) return range_error(text, lo, hi);
+    (p.*part).*field = static_cast<float>(*v);
+    return {};
+  };
+}
+
+Setter integer(int Profile::*field, int lo, int hi) {
+  return [field, lo, hi](Profile& p, const std::string& text) -> std::string {
+    const auto v = number(text);
+    if (!v || *v != std::floor(*v) || *v < lo || *v > hi) return "'" + text + "' is not a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+    p.*field = static_cast<int>(*v);
+    return {};
+  };
+}
+
+Setter flag(bool Profile::*field) {
+  return [field](Profile& p, const std::string& text) -> std::string {
+    if (text == "1" || text == "true" || text == "on") p.*field = true;
+    else if (text == "0" || text == "false" || text == "off") p.*field = false;
+    else return "'" + text + "' is not on/off";
+    return {};
+  };
+}
+
+const std::map<std::string, Setter>& setters() {
+  static const std::map<std::string, Setter> table = {
+      {"decision_distance_m", real(&Profile::decision_distance_m, 0.0, 10.0)},
+      {"sonar_max_range_m", real(&Profile::sonar_max_range_m, 0.2, 10.0)},
+      // Radii set outright; the navigator refuses a pair whose inflation is below the inscribed.
+      {"inflation_radius_m", real(&Profile::costmap, &core::CostmapParams::inflation_radius_m, 0.05, 3.0)},
+      {"inscribed_radius_m", real(&Profile::costmap, &core::CostmapParams::inscribed_radius_m, 0.05, 3.0)},
+      {"inscribed_margin_m", real(&Profile::inscribed_margin_m, 0.0, 1.0)},
+      {"inflation_margin_m", real(&Profile::inflation_margin_m, 0.0, 3.0)},
+      {"sonar_hit_fraction", [](Profile& p, const std::string& t) -> std::string {
+         const auto v = number(t);
+         if (!v || *v < 0.0 || *v > 1.0) return "'" + t + "' is not a fraction in [0, 1]";
+         p.sonar_model.hit_fraction = static_cast<float>(*v);
+         return {};
+       }},
+      {"near_echo_m", real(&Profile::near_echo_m, 0.0, 10.0)},
+      {"near_hit_fraction", real(&Profile::near_hit_fraction, 0.0, 1.0)},
+      {"corridor_m", real(&Profile::corridor_m, 0.0, 5.0)},
+      {"replan_period_s", real(&Profile::replan_period_s, 0.1, 3600.0)},
+      {"replan_keep_fraction", real(&Profile::replan_keep_fraction, 0.0, 1.0)},
+      {"incremental_planner", flag(&Profile::incremental_planner)},
+      {"max_speed_mps", real(&Profile::max_speed_mps, 0.01, 2.2)},
+      {"max_turn_rate_deg_s", real(&Profile::max_turn_rate_deg_s, 1.0, 500.0)},
+      {"accel_mps2", real(&Profile::accel_mps2, 0.01, 2.0)},
+      {"rot_accel_deg_s2", real(&Profile::rot_accel_deg_s2, 1.0, 500.0)},
+      {"lookahead_m", real(&Profile::lookahead_m, 0.05, 5.0)},
+      {"start_align_deg", real(&Profile::start_align_deg, 1.0, 180.0)},
+      {"goal_tolerance_m", real(&Profile::goal_tolerance_m, 0.01, 2.0)},
+      {"action_limiters", flag(&Profile::action_limiters)},
+      {"avoid_front", flag(&Profile::avoid_front)},
+      {"collision_monitor", flag(&Profile::collision_monitor)},
+      {"monitor_margin_m", real(&Profile::monitor_margin_m, 0.0, 1.0)},
+      {"stop_distance_m", real(&Profile::stop_distance_m, 0.0, 5.0)},
+      {"slow_distance_m", real(&Profile::slow_distance_m, 0.0, 10.0)},
+      {"slow_speed_mps", real(&Profile::slow_speed_mps, 0.0, 2.2)},
+      {"avoid_distance_m", real(&Profile::avoid_distance_m, 0.0, 5.0)},
+      {"avoid_speed_mps", real(&Profile::avoid_speed_mps, 0.0, 2.2)},
+      {"avoid_turn_deg", real(&Profile::avoid_turn_deg, 0.0, 90.0)},
+      {"backup_distance_m", real(&Profile::backup_distance_m, 0.0, 2.0)},
+      {"backup_speed_mps", real(&Profile::backup_speed_mps, 0.01, 1.0)},
+      {"recovery_rotate_deg", real(&Profile::recovery_rotate_deg, 0.0, 720.0)},
+      {"clear_radius_m", real(&Profile::clear_radius_m, 0.0, 5.0)},
+      {"max_recoveries", integer(&Profile::max_recoveries, 0, 100)},
+      {"max_closer_looks", integer(&Profile::max_closer_looks, 0, 100)},
+      {"closer_look_range_m", real(&Profile::closer_look_range_m, 0.0, 10.0)},
+      {"progress_timeout_s", real(&Profile::progress_timeout_s, 1.0, 3600.0)},
+      {"progress_m", real(&Profile::progress_m, 0.01, 10.0)},
+      {"max_time_s", real(&Profile::max_time_s, 1.0, 86400.0)},
+      {"link_fault_timeout_s", real(&Profile::link_fault_timeout_s, 0.1, 60.0)},
+  };
+  return table;
+}
+
+}  // namespace
+
+std::string to_string(const nav::ProfileClamp& c) {
+  char line[160];
+  std::snprintf(line, sizeof line, "%s %.3g -> %.3g (the robot's %s)", c.key, static_cast<double>(c.from),
+                static_cast<double>(c.to), c.bound);
+  return line;
+}
+
+std::optional<nav::Profile> named_profile(const std::string& name) {
+  Profile p;
+  if (name == "fastnav") return p;
+  if (name == "m1") {
+    p.decision_distance_m = 0.05F;
+    p.action_limiters = false;
+    p.collision_monitor = false;
+    p.start_align_deg = 60.0F;  // the follower's usual threshold: the paper's robot just drives
+    p.incremental_planner = false;
+    p.max_closer_looks = 0;
+    return p;
+  }
+  if (name == "m2") {
+    p.decision_distance_m = 0.225F;
+    p.action_limiters = true;
+    p.collision_monitor = false;  // the paper's limiters only
+    p.start_align_deg = 60.0F;
+    p.incremental_planner = false;
+    p.max_closer_looks = 0;
+    return p;
+  }
+  return std::nullopt;
+}
+
+std::string profile_parameter_names() {
+  std::string names;
+  for (const auto& [key, setter] : setters()) names += (names.empty() ? "" : ", ") + key;
+  return names;
+}
+
+std::string set_parameter(Profile& profile, const std::string& key, const std::string& value) {
+  const auto it = setters().find(key);
+  if (it == setters().end()) return "unknown parameter '" + key + "' (" + profile_parameter_names() + ")";
+  const std::string error = it->second(profile, value);
+  return error.empty() ? error : key + ": " + error;
+}
+
+}  // namespace fastnav::nav_host
