@@ -77,6 +77,7 @@ int sim_command(const SimArgs& a, const Platform& platform) {
     return 2;
   }
 
+  SimController controller;  // one storage for every run of the command
   if (a.table) {
     // The paper's Table 3: both modes, one and two unknown obstacles, in the paper's room.
     struct Row {
@@ -98,8 +99,7 @@ int sim_command(const SimArgs& a, const Platform& platform) {
       nav::Profile p = *nav_host::named_profile(r.mode);
       (void)apply_profile_overrides(p, a.config, a.set);  // checked above on the default profile
       const scenarios::Scenario s = scenarios::paper_room(r.obstacles);
-      SimController kept;
-      const SimOutcome o = run_scenario(platform, s, SimRunOptions{p, r.mode, a.seed, a.trace}, &kept);
+      const SimOutcome o = run_scenario(platform, s, SimRunOptions{p, r.mode, a.seed, a.trace}, controller);
       all_arrived = all_arrived && o.arrived;
       if (a.json) {
         nlohmann::json j = run_json(o, "paper-room", r.obstacles, a.seed, s);
@@ -111,7 +111,7 @@ int sim_command(const SimArgs& a, const Platform& platform) {
                     o.report.path_length_m, o.report.replans, o.report.recoveries, o.min_clearance_m, o.collisions);
       }
       if (!a.png.empty() && index == 4) {
-        const std::string error = draw(a.png, s, o, kept.navigator.get());
+        const std::string error = draw(a.png, s, o, controller.navigator.get());
         if (!error.empty()) {
           std::fprintf(stderr, "fastnav sim: --png: %s\n", error.c_str());
           return 2;
@@ -130,10 +130,9 @@ int sim_command(const SimArgs& a, const Platform& platform) {
     std::vector<double> replan_us, cycle_us;
     for (std::uint64_t seed = a.seed_from; seed <= a.seed_to; ++seed) {
       const scenarios::Scenario s = docked ? scenarios::docked_scenario(seed) : scenarios::random_scenario(seed);
-      SimController kept;
-      const SimOutcome o = run_scenario(platform, s, SimRunOptions{*profile, a.mode, seed, a.trace}, &kept);
+      const SimOutcome o = run_scenario(platform, s, SimRunOptions{*profile, a.mode, seed, a.trace}, controller);
       if (!a.png.empty() && seed == a.seed_to) {  // the picture shows the last run
-        const std::string error = draw(a.png, s, o, kept.navigator.get());
+        const std::string error = draw(a.png, s, o, controller.navigator.get());
         if (!error.empty()) {
           std::fprintf(stderr, "fastnav sim: --png: %s\n", error.c_str());
           return 2;
@@ -185,12 +184,11 @@ int sim_command(const SimArgs& a, const Platform& platform) {
     return 2;
   }
   const scenarios::Scenario& s = *made.scenario;
-  SimController kept;
-  const SimOutcome o = run_scenario(platform, s, SimRunOptions{*profile, a.mode, a.seed, a.trace}, &kept);
+  const SimOutcome o = run_scenario(platform, s, SimRunOptions{*profile, a.mode, a.seed, a.trace}, controller);
   if (a.json) std::printf("%s\n", run_json(o, a.scenario, a.obstacles, a.seed, s).dump().c_str());
   else print_run(o, s);
   if (!a.png.empty()) {
-    const std::string error = draw(a.png, s, o, kept.navigator.get());
+    const std::string error = draw(a.png, s, o, controller.navigator.get());
     if (!error.empty()) {
       std::fprintf(stderr, "fastnav sim: --png: %s\n", error.c_str());
       return 2;

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
-#include <utility>
 
 #include "fastnav/nav_host/texts.hpp"
 
@@ -33,7 +32,7 @@ double clearance(const core::GridView& view, const core::GridFrame& f, const cor
 }  // namespace
 
 SimOutcome run_scenario(const Platform& platform, const scenarios::Scenario& scenario, const SimRunOptions& options,
-                        SimController* keep) {
+                        SimController& controller) {
   SimOutcome out;
   out.profile = options.profile_name;
   const core::GridView world = scenario.world->view();
@@ -46,8 +45,8 @@ SimOutcome run_scenario(const Platform& platform, const scenarios::Scenario& sce
   }
   hal::RobotBase& base = robot->base();
   (void)base.connect(0);
-  SimController controller;
-  controller.storage = std::make_unique<nav::NavigatorStorage<nav::kMaxMapSide>>();
+  controller.navigator.reset();  // the storage is this run's now
+  if (!controller.storage) controller.storage = std::make_unique<nav::NavigatorStorage<nav::kMaxMapSide>>();
   controller.navigator = std::make_unique<nav::Navigator>(base, *controller.storage, *platform.clock);
   nav::Navigator& navigator = *controller.navigator;
   nav_host::RunRecorder recorder(options.trace ? [](const std::string& line) { std::fprintf(stderr, "  %s\n", line.c_str()); }
@@ -92,8 +91,7 @@ SimOutcome run_scenario(const Platform& platform, const scenarios::Scenario& sce
   out.arrived = out.report.state == nav::NavState::arrived;
   out.unreachable = out.report.state == nav::NavState::unreachable;
   out.final_goal_error_m = static_cast<double>((robot->true_pose().position - scenario.goal).norm());
-  // The controller outlives the robot only for its maps (a picture): it is not stepped again.
-  if (keep != nullptr) *keep = std::move(controller);
+  // The navigator outlives the robot only for its maps (a picture): it is not stepped again.
   return out;
 }
 

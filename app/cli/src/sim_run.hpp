@@ -31,16 +31,17 @@ struct SimRunOptions {
   bool trace = false;        ///< print the navigator's events to stderr
 };
 
-/// A run's controller and its memory (the host allocates the storage object), kept past the
-/// run for a picture of its maps.
+/// The controller and its memory (the host allocates the storage object once, and every run
+/// reuses it, as a board does its static one); after a run, the run's maps for a picture.
 struct SimController {
   std::unique_ptr<nav::NavigatorStorage<nav::kMaxMapSide>> storage;
   std::unique_ptr<nav::Navigator> navigator;
 };
 
-/// Runs the navigator on the scenario to the end, on the platform's simulator. `keep`, when
-/// given, receives the controller (its sensed map for a picture); it is not stepped again.
+/// Runs a new navigator on the scenario to the end, on the platform's simulator, in
+/// `controller`'s storage (allocated on the first run). The navigator stays in `controller`
+/// (its sensed map for a picture) and is not stepped again.
 SimOutcome run_scenario(const Platform& platform, const scenarios::Scenario& scenario, const SimRunOptions& options,
-                        SimController* keep = nullptr);
+                        SimController& controller);
 
 }  // namespace fastnav::cli

@@ -208,8 +208,8 @@ void Navigator::plan(bool periodic) {
 
 bool Navigator::look_closer(core::CellXY start) {
   const Profile& p = setup_.profile;
-  if (!closer_look_.look(route_, sensed_, storage_.known_costmap, *setup_.known_map, setup_.frame, costmap_params(), start, goal_cell_, setup_.goal,
-                         p.clear_radius_m, p.max_closer_looks))
+  if (!closer_look_.look(route_, sensed_, storage_.known_costmap, *setup_.known_map, setup_.frame, costmap_params(),
+                         start, goal_cell_, setup_.goal, p.clear_radius_m, p.max_closer_looks))
     return false;
   ++report_.recoveries;
   NavEvent e = event(NavEventKind::closer_look);

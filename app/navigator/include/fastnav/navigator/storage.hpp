@@ -44,8 +44,10 @@ class NavigatorStorageBase {
                        core::CostmapBase& known_costs, core::PlannerBase& fast_astar, core::DStarLiteBase& dstar_lite,
                        std::span<core::CellXY> occ_changes, std::span<core::CellXY> cost_changes_,
                        std::span<core::CellXY> pending_, std::span<core::CellXY> path, std::span<core::CellXY> kept,
-                       std::span<core::Vec2> metres, std::span<core::Vec2> trail_, std::span<core::CellXY> contacts_) noexcept
-      : max_side(side), occupancy(occ), costmap(costs), known_costmap(known_costs), astar(fast_astar), dstar(dstar_lite),
+                       std::span<core::Vec2> metres, std::span<core::Vec2> trail_,
+                       std::span<core::CellXY> contacts_) noexcept
+      : max_side(side), occupancy(occ), costmap(costs), known_costmap(known_costs), astar(fast_astar),
+        dstar(dstar_lite),
         occupancy_changes(occ_changes), cost_changes(cost_changes_), pending(pending_), path_cells(path),
         kept_cells(kept), path_m(metres), trail(trail_), contacts(contacts_) {}
   ~NavigatorStorageBase() = default;
@@ -104,9 +106,11 @@ class NavigatorStorage final : private detail::NavigatorArrays<MaxSide, TrailCap
 
  public:
   NavigatorStorage() noexcept
-      : A(), NavigatorStorageBase(MaxSide, A::occupancy_store, A::costmap_store, A::known_costmap_store, A::astar_store, A::dstar_store,
-                                  A::occupancy_changes_store, A::cost_changes_store, A::pending_store, A::path_cells_store, A::kept_cells_store,
-                                  A::path_m_store, A::trail_store, A::contacts_store) {}
+      : A(),
+        NavigatorStorageBase(MaxSide, A::occupancy_store, A::costmap_store, A::known_costmap_store, A::astar_store,
+                             A::dstar_store, A::occupancy_changes_store, A::cost_changes_store, A::pending_store,
+                             A::path_cells_store, A::kept_cells_store, A::path_m_store, A::trail_store,
+                             A::contacts_store) {}
 };
 
 }  // namespace fastnav::nav
