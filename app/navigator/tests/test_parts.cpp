@@ -3,16 +3,19 @@
 // which motion a recovery starts with.
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "backup_room.hpp"
-#include "fastnav/navigator/detail/cycle.hpp"
 #include "fastnav/core/cost.hpp"
 #include "fastnav/core/grid.hpp"
+#include "fastnav/navigator/detail/cycle.hpp"
 #include "fastnav/navigator/detail/progress.hpp"
 #include "fastnav/navigator/detail/recovery.hpp"
 #include "fastnav/navigator/detail/route.hpp"
+#include "fastnav/navigator/detail/trail.hpp"
 #include "fastnav/navigator/storage.hpp"
 #include "fastnav_test/steady_clock.hpp"
 
@@ -163,3 +166,24 @@ TEST_CASE("parts: a recovery backs up when there is room, turns at the start, an
   r.begin(nav::detail::RecoveryKind::contact, w.cycle(), 0.0F);  // a contact at the start: turn
   CHECK_FALSE(r.done());
 }
+
+TEST_CASE("parts: a full trail keeps its newer half, oldest first, in one piece") {
+  std::array<core::Vec2, 8> storage{};
+  nav::detail::Trail trail;
+  trail.reset(storage);
+  for (int i = 0; i < 8; ++i) trail.push({static_cast<float>(i), 0.0F});
+  REQUIRE(trail.positions().size() == 8);
+  trail.push({8.0F, 0.0F});  // full: 4..7 stay, then 8
+  const std::span<const core::Vec2> kept = trail.positions();
+  REQUIRE(kept.size() == 5);
+  for (std::size_t i = 0; i < kept.size(); ++i) CHECK(kept[i].x() == Approx(static_cast<float>(i + 4)));
+  trail.reset(storage);
+  CHECK(trail.positions().empty());
+}
+
+// The host's storage keeps the buffer sizes the controller had before it was static (its
+// figures stay the same); a small map's buffers shrink to its cell count.
+static_assert(nav::detail::StorageSizes<1024>::change_list == 1U << 16);
+static_assert(nav::detail::StorageSizes<1024>::sensing_list == 1U << 14);
+static_assert(nav::detail::StorageSizes<1024>::path == 1U << 16);
+static_assert(nav::detail::StorageSizes<40>::path == 1600);
