@@ -2,7 +2,8 @@
 #   png/    the PNG encoder (libpng), shared by the map writers and render
 #   maps/   map and scenario loaders (Moving AI now; ROS, images and ARIA maps later)
 #   peers/  the planners fastnav is measured against (textbook A*, Boost.Graph A*)
-#   navigator/  the navigation controller (sense, plan, follow, replan, recover)
+#   navigator/  the navigation controller (sense, plan, follow, replan, recover; the core's rules)
+#   nav_host/   the controller's host side: named profiles, texts, the run recorder
 #   firmware/   the firmware's parts around the controller (the host link's board end); flashed
 #   scenarios/  built-in and generated scenarios: known map, ground truth, start and goal
 #   render/     a run drawn as a PNG
@@ -12,6 +13,7 @@ add_subdirectory(png)
 add_subdirectory(maps)
 add_subdirectory(peers)
 add_subdirectory(navigator)
+add_subdirectory(nav_host)
 add_subdirectory(firmware)
 add_subdirectory(scenarios)
 add_subdirectory(render)

@@ -8,6 +8,10 @@ set(_fixtures ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
 add_test(NAME "core_rules: core is heap and exception free"
   COMMAND ${Python3_EXECUTABLE} ${_checker} ${PROJECT_SOURCE_DIR}/core)
 
+# The controller is flashed too: its folder (not its host-side tests) under the same rules.
+add_test(NAME "core_rules: the controller (app/navigator) is heap and exception free"
+  COMMAND ${Python3_EXECUTABLE} ${_checker} --exclude ${PROJECT_SOURCE_DIR}/app/navigator/tests
+          ${PROJECT_SOURCE_DIR}/app/navigator)
 # The other code that is flashed keeps the same rules.
 add_test(NAME "core_rules: the host link's codec (hal/host_link) is heap and exception free"
   COMMAND ${Python3_EXECUTABLE} ${_checker} ${PROJECT_SOURCE_DIR}/hal/host_link/include ${PROJECT_SOURCE_DIR}/hal/host_link/src)
