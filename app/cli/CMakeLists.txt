@@ -26,3 +26,9 @@ fastnav_add_module(cli
   PRIVATE_DEPENDS fastnav::host_link fastnav::maps fastnav::peers fastnav::navigator fastnav::nav_host fastnav::scenarios fastnav::render fastnav::offline
     CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(fastnav_cli PRIVATE FASTNAV_DEFAULT_DATA_DIR="${FASTNAV_SHARED_DIR}/movingai")
+
+# fastnav mcu's client against the board's own host-link service, over a real socket pair.
+fastnav_add_tests(mcu_client_tests PREFIX "mcu: " TIMEOUT 60
+  SOURCES tests/test_mcu_client.cpp src/mcu_client.cpp
+  INCLUDES src
+  DEPENDS fastnav::host_link fastnav::firmware fastnav::posix)

@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -109,6 +110,7 @@ int mcu_command(const McuArgs& a, const Platform& p) {
     std::fprintf(stderr, "fastnav mcu %s: %s\n", a.action.c_str(), opened.error.c_str());
     return opened.kind == hal::Failure::bad_input ? 2 : 1;
   }
+  std::signal(SIGPIPE, SIG_IGN);  // a board that went away is a closed link, not a death
   hal::ByteStream& link = **opened.value;
   // A number that differs from one run of the tool to the next (see McuClient).
   const auto first_sequence = static_cast<std::uint8_t>(std::chrono::steady_clock::now().time_since_epoch().count() >> 10U);
