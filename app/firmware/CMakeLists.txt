@@ -1,8 +1,10 @@
 # app/firmware: the firmware's application parts around the controller (flashed, so under the
 # core's rules): the host link's board end (map upload, runs, status, telemetry).
 fastnav_add_module(firmware STATIC_RULES
-  SOURCES src/host_link_service.cpp
-  DEPENDS fastnav::core fastnav::hal fastnav::host_link)
+  SOURCES
+    src/host_link_service.cpp
+    src/navigator_control.cpp
+  DEPENDS fastnav::core fastnav::hal fastnav::host_link fastnav::navigator)
 
 fastnav_add_tests(firmware_tests PREFIX "firmware: " COUNT_ALLOCATIONS
   SOURCES tests/test_host_link_service.cpp

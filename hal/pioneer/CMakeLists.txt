@@ -36,6 +36,9 @@ include(cmake/fuzz.cmake)  # tests/fuzz/fuzz_pioneer_packet.cpp, fuzz_param_file
 # keep-alive, watchdogs) and TickedPioneerBase (hal::RobotBase driven by the caller's loop:
 # reconnects, health). The core's rules: a bare-metal image links it.
 add_subdirectory(threadless)
+if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
+  return()  # a bare-metal build: the codec and the threadless client are all it links
+endif()
 
 # The host client: PioneerBase (TickedPioneerBase run by a service thread, links opened by a
 # std::function) and the command-line parameter choice. Host code: threads and the heap.

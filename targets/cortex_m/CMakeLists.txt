@@ -13,13 +13,19 @@ endif()
 add_subdirectory(scenario)
 # The HAL interfaces and the microcontroller's backends (hal/mcu): the only backends built here.
 add_subdirectory(${PROJECT_SOURCE_DIR}/hal ${CMAKE_BINARY_DIR}/hal)
+# The controller and the firmware's parts around it (the same sources the host tools build).
+add_subdirectory(${PROJECT_SOURCE_DIR}/app/navigator ${CMAKE_BINARY_DIR}/app/navigator)
+add_subdirectory(${PROJECT_SOURCE_DIR}/app/firmware ${CMAKE_BINARY_DIR}/app/firmware)
 
 set(_bare_metal_compile -fno-exceptions -fno-rtti -fno-threadsafe-statics -ffunction-sections -fdata-sections)
-# The core's objects, section by section, so the linker drops what the image does not call.
-target_compile_options(fastnav_core PRIVATE -ffunction-sections -fdata-sections)
+# The modules' objects, section by section, so the linker drops what an image does not call.
+foreach(_module fastnav_core fastnav_pioneer_protocol fastnav_pioneer_threadless fastnav_host_link fastnav_navigator
+                fastnav_firmware)
+  target_compile_options(${_module} PRIVATE -ffunction-sections -fdata-sections -fno-threadsafe-statics)
+endforeach()
 
 set(_linker_script ${CMAKE_CURRENT_SOURCE_DIR}/mps2_an386.ld)
-set(_bare_metal_link -nostdlib -T ${_linker_script} LINKER:--gc-sections)
+set(_bare_metal_link -nostdlib -L ${CMAKE_CURRENT_SOURCE_DIR} -T ${_linker_script} LINKER:--gc-sections)
 
 # The startup, semihosting and the few C runtime functions the compiler's code calls.
 add_library(fastnav_cortex_m_runtime OBJECT startup.cpp semihosting.cpp runtime.cpp)
@@ -31,7 +37,7 @@ set_source_files_properties(runtime.cpp PROPERTIES COMPILE_OPTIONS "-ffreestandi
 # fastnav_cortex_m_image(NAME SOURCES...): an image linked like the real one.
 function(fastnav_cortex_m_image name)
   add_executable(${name} ${ARGN})
-  set_target_properties(${name} PROPERTIES SUFFIX .elf LINK_DEPENDS ${_linker_script})
+  set_target_properties(${name} PROPERTIES SUFFIX .elf LINK_DEPENDS "${_linker_script};${CMAKE_CURRENT_SOURCE_DIR}/mps2_an386_sections.ld")
   target_compile_options(${name} PRIVATE ${_bare_metal_compile})
   target_link_options(${name} PRIVATE ${_bare_metal_link} LINKER:-Map=$<TARGET_FILE_DIR:${name}>/${name}.map)
   # The startup's objects go in whole (the vector table); libm and libgcc come last.
@@ -47,13 +53,30 @@ target_include_directories(fastnav_cortex_m_board PUBLIC ${CMAKE_CURRENT_SOURCE_
 target_compile_options(fastnav_cortex_m_board PRIVATE ${_bare_metal_compile})
 target_link_libraries(fastnav_cortex_m_board PUBLIC fastnav_cortex_m_runtime fastnav::mcu PRIVATE fastnav_warnings)
 
+find_program(FASTNAV_ARM_SIZE arm-none-eabi-size REQUIRED)
+
+# fastnav-firmware.elf (firmware/): the controller on the board, driving the robot on UART0 and
+# commanded over the host link on UART1. Its own linker script holds its RAM budget.
+set(_firmware_script ${CMAKE_CURRENT_SOURCE_DIR}/firmware/firmware.ld)
+add_executable(fastnav-firmware firmware/main.cpp)
+set_target_properties(fastnav-firmware PROPERTIES SUFFIX .elf LINK_DEPENDS "${_firmware_script};${CMAKE_CURRENT_SOURCE_DIR}/mps2_an386_sections.ld")
+target_include_directories(fastnav-firmware PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/firmware ${CMAKE_CURRENT_SOURCE_DIR}/scenario)
+target_compile_options(fastnav-firmware PRIVATE ${_bare_metal_compile})
+target_link_options(fastnav-firmware PRIVATE -nostdlib -L ${CMAKE_CURRENT_SOURCE_DIR} -T ${_firmware_script}
+  LINKER:--gc-sections LINKER:-Map=$<TARGET_FILE_DIR:fastnav-firmware>/fastnav-firmware.map)
+target_link_libraries(fastnav-firmware PRIVATE
+  fastnav_cortex_m_board fastnav_cortex_m_runtime fastnav::firmware fastnav::navigator fastnav::pioneer_threadless
+  fastnav::pioneer_protocol fastnav::host_link fastnav::mcu fastnav::core fastnav_warnings m gcc)
+add_custom_command(TARGET fastnav-firmware POST_BUILD
+  COMMAND ${FASTNAV_ARM_SIZE} $<TARGET_FILE:fastnav-firmware>
+  COMMENT "fastnav-firmware: flash = text + data, RAM = data + bss (bss includes the stack)")
+
 # The board tests' images (board_tests/): each drives one backend on the emulated board.
 set(_board_tests uart_burst clock watchdog fault)
 foreach(_test IN LISTS _board_tests)
   fastnav_cortex_m_image(cortex_m_board_${_test} board_tests/${_test}.cpp)
   target_link_libraries(cortex_m_board_${_test} PRIVATE fastnav_cortex_m_board)
 endforeach()
-find_program(FASTNAV_ARM_SIZE arm-none-eabi-size REQUIRED)
 add_custom_command(TARGET fastnav-cortex-m POST_BUILD
   COMMAND ${FASTNAV_ARM_SIZE} $<TARGET_FILE:fastnav-cortex-m>
   COMMENT "fastnav-cortex-m: flash = text + data, RAM = data + bss (bss includes the stack)")
@@ -87,6 +110,20 @@ if(FASTNAV_QEMU_SYSTEM_ARM)
     clock "the SysTick clock never goes back, also with interrupts masked, and keeps the host's time"
     watchdog "a hung main loop is reset by the watchdog, which first writes the Pioneer STOP to the robot UART, and a wedged warning handler too"
     fault "a HardFault writes the Pioneer STOP, resets the board, and the next boot reads why")
+  # The firmware driving the host's simulator over the emulated UARTs (needs the host's tools:
+  # scripts/cross-test passes them).
+  set(FASTNAV_ROBOT_SIM "" CACHE FILEPATH "fastnav-robot-sim built for this machine, for the firmware's end-to-end tests")
+  set(FASTNAV_HOST_TOOL "" CACHE FILEPATH "fastnav built for this machine (fastnav mcu), for the firmware's end-to-end tests")
+  if(FASTNAV_ROBOT_SIM AND FASTNAV_HOST_TOOL)
+    set(_firmware_run ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/firmware/run_firmware_test.py
+      --qemu ${FASTNAV_QEMU_SYSTEM_ARM} --image $<TARGET_FILE:fastnav-firmware> --robot-sim ${FASTNAV_ROBOT_SIM}
+      --fastnav ${FASTNAV_HOST_TOOL})
+    set(_name "cortex_m firmware: with no host command it drives fastnav-robot-sim from R to D in the paper room, O1 and O2 unknown to it, within 0.25 m in truth and without a collision")
+    add_test(NAME ${_name} COMMAND ${_firmware_run} --timeout 240 paper-room --obstacles 2)
+    set_tests_properties(${_name} PROPERTIES TIMEOUT 300)
+  else()
+    message(STATUS "the firmware's end-to-end tests need -DFASTNAV_ROBOT_SIM=... and -DFASTNAV_HOST_TOOL=... (scripts/cross-test passes them)")
+  endif()
   while(_board_test_names)
     list(POP_FRONT _board_test_names _test _what)
     set(_name "cortex_m board: ${_what}")

@@ -1,6 +1,6 @@
 // The C runtime the image needs, since it links no C library (-nostdlib): the four functions
 // GCC requires of a freestanding environment (it may emit calls to them for copies and
-// zero-fills) and strlen, newlib libm's errno location, a static destructor registration that
+// zero-fills), memchr and strlen, newlib libm's errno location, a static destructor registration that
 // registers nothing, and the two names vtables refer to (operator
 // delete, __cxa_pure_virtual), which trap. No allocator: malloc, free, _sbrk and operator new
 // exist nowhere in the image, so any use of them fails the link.
@@ -43,6 +43,14 @@ int memcmp(const void* a, const void* b, std::size_t n) {
   return 0;
 }
 
+// std::string_view's find and the char traits call memchr.
+void* memchr(const void* s, int value, std::size_t n) {
+  const auto* p = static_cast<const unsigned char*>(s);
+  for (; n > 0; --n, ++p)
+    if (*p == static_cast<unsigned char>(value)) return const_cast<unsigned char*>(p);
+  return nullptr;
+}
+
 // GCC turns a counting loop over a string into a call to strlen.
 std::size_t strlen(const char* s) {
   std::size_t n = 0;
@@ -72,4 +80,9 @@ void __cxa_pure_virtual() { __builtin_trap(); }
 // a delete, and no object is used half built. They exist so such vtables link, and trap (a
 // fault the board reports) if the impossible happens. operator new stays absent.
 void operator delete(void*) noexcept { __builtin_trap(); }
+// With -fno-exceptions, the library's checked calls (string_view::substr past the end) end in
+// these instead of a throw; the code never makes such a call, and if it did, it traps.
+namespace std {
+[[noreturn]] void __throw_out_of_range_fmt(const char*, ...) { __builtin_trap(); }
+}  // namespace std
 void operator delete(void*, std::size_t) noexcept { __builtin_trap(); }

@@ -35,11 +35,9 @@ std::unique_ptr<fastnav::cli::SimulatedRobot> open_simulator(const fastnav::core
                                                              const fastnav::core::GridFrame& frame,
                                                              const fastnav::core::Pose2& start, std::uint64_t seed) {
   using namespace fastnav;
-  auto grid = std::make_unique<host_sim::WorldGrid>();
-  if (grid->resize(world.width, world.height) != core::GridStatus::ok) return nullptr;
-  for (std::int32_t y = 0; y < world.height; ++y)
-    for (std::int32_t x = 0; x < world.width; ++x) grid->set({x, y}, world.at({x, y}));
-  return std::make_unique<InProcessRobot>(host_sim::World(std::move(grid), frame), start, seed);
+  std::optional<host_sim::World> copy = host_sim::World::copy_of(world, frame);
+  if (!copy) return nullptr;
+  return std::make_unique<InProcessRobot>(std::move(*copy), start, seed);
 }
 
 }  // namespace

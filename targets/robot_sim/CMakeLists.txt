@@ -7,4 +7,4 @@ add_executable(fastnav-robot-sim
   serve.cpp
   world_file.cpp)
 target_link_libraries(fastnav-robot-sim PRIVATE
-  fastnav::host_sim fastnav::pioneer fastnav::maps fastnav::posix CLI11::CLI11 fastnav_warnings)
+  fastnav::host_sim fastnav::pioneer fastnav::maps fastnav::scenarios fastnav::posix CLI11::CLI11 fastnav_warnings)

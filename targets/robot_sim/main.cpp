@@ -10,6 +10,7 @@
 #include "fastnav/host_sim/model/world.hpp"
 #include "fastnav/pioneer/param_choice.hpp"
 #include "fastnav/pioneer/robot_table.hpp"
+#include "fastnav/scenarios/scenario.hpp"
 #include "options.hpp"
 #include "serve.hpp"
 #include "world_file.hpp"
@@ -48,9 +49,22 @@ int main(int argc, char** argv) {
   }
   const robot_sim::Options& o = *parsed.options;
 
+  const pioneer::RobotParams* robot = pioneer::find_model(o.model);
+  if (robot == nullptr)
+    return fail(2, "fastnav-robot-sim: --model '" + o.model + "' is not a model of the robot table (" + pioneer::model_names() + ")");
+  host_sim::ModelParams params = host_sim::model_params_for(robot->robot);
+  params.seed = o.seed;
+
   std::optional<host_sim::World> world;
   std::vector<maps::MapPoint> points;
-  if (o.world_file.empty()) {
+  std::optional<core::Pose2> scenario_start;
+  if (!o.scenario.empty()) {
+    scenarios::ScenarioOrError made = scenarios::make_scenario(o.scenario, o.obstacles, o.scenario_seed, params.robot.body);
+    if (!made.ok()) return fail(2, "fastnav-robot-sim: --scenario " + made.error);
+    world = host_sim::World::copy_of(made.scenario->world->view(), made.scenario->frame);
+    if (!world) return fail(2, "fastnav-robot-sim: --scenario " + o.scenario + " is larger than the simulator's world");
+    scenario_start = made.scenario->start;
+  } else if (o.world_file.empty()) {
     world.emplace(host_sim::World::room(8.0F, 6.0F, o.resolution_m));
   } else {
     hal::Result<robot_sim::WorldFile> load = robot_sim::load_world_file(o.world_file, o.resolution_m);
@@ -59,11 +73,8 @@ int main(int argc, char** argv) {
     points = std::move(load.value->points);
   }
 
-  core::Pose2 start{world->centre_m(), 0.0F};
+  core::Pose2 start = scenario_start.value_or(core::Pose2{world->centre_m(), 0.0F});
   if (o.has_start) start = core::Pose2{{o.start_x_m, o.start_y_m}, core::deg_to_rad(o.start_heading_deg)};
-  const pioneer::RobotParams* robot = pioneer::find_model(o.model);
-  if (robot == nullptr)
-    return fail(2, "fastnav-robot-sim: --model '" + o.model + "' is not a model of the robot table (" + pioneer::model_names() + ")");
   pioneer::RobotParams reported = *robot;
   if (!o.subclass.empty()) reported.subclass = pioneer::ModelName(o.subclass);
   if (!o.start_name.empty()) {
@@ -77,15 +88,14 @@ int main(int argc, char** argv) {
     }
     if (!p) {
       return fail(2, "fastnav-robot-sim: --start " + o.start_name + ": " +
-                         (o.world_file.empty() ? std::string("the built-in room") : o.world_file) + " has no " +
+                         (!o.scenario.empty() ? "scenario " + o.scenario
+                          : o.world_file.empty() ? std::string("the built-in room") : o.world_file) + " has no " +
                          o.start_name + " (an ARIA map's 'Cairn: " + (kind == maps::PointKind::dock ? "Dock" : "RobotHome") +
                          "' line)");
     }
     start = core::Pose2{{static_cast<float>(p->position.x), static_cast<float>(p->position.y)},
                         core::deg_to_rad(static_cast<float>(p->heading_deg))};
   }
-  host_sim::ModelParams params = host_sim::model_params_for(robot->robot);
-  params.seed = o.seed;
   const std::string where = metres(start.position.x(), start.position.y());
   if (!world->contains(start.position)) {
     const core::Vec2 lo = world->frame().origin_m;
@@ -127,6 +137,14 @@ int main(int argc, char** argv) {
               static_cast<double>(truth.position.x()), static_cast<double>(truth.position.y()),
               static_cast<double>(truth.heading) * 180.0 / 3.14159265358979323846,
               static_cast<unsigned long long>(model.stalled_steps()));
+  // The same as one JSON line, in the world's (a scenario's) frame: collisions count contact
+  // episodes (a blocked step after one that was not).
+  std::printf("{\"true_x_m\": %.4f, \"true_y_m\": %.4f, \"true_heading_deg\": %.2f, \"collisions\": %llu, \"contact_steps\": %llu}\n",
+              static_cast<double>(truth.position.x()), static_cast<double>(truth.position.y()),
+              static_cast<double>(truth.heading) * 180.0 / 3.14159265358979323846,
+              static_cast<unsigned long long>(model.contact_episodes()),
+              static_cast<unsigned long long>(model.stalled_steps()));
+  std::fflush(stdout);
   if (!o.quiet) std::fprintf(stderr, "fastnav-robot-sim: stopped\n");
   return 0;
 }

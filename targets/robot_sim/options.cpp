@@ -46,6 +46,14 @@ ParsedOptions parse_options(int argc, char** argv) {
   app.add_option("--world", o.world_file,
                  "the world map: Moving AI .map, ROS map_server .yaml, PNG/PGM image, ARIA .map "
                  "(default: an empty 8 m x 6 m room)");
+  auto* scenario_opt = app.add_option("--scenario", o.scenario,
+                 "serve a built-in scenario's ground truth (its known map plus the obstacles the map lacks), the robot at "
+                 "its start: paper-room, random, docked, two-room-office, office-1000")
+      ->option_text("NAME");
+  scenario_opt->excludes(app.get_option("--world"));
+  app.add_option("--obstacles", o.obstacles, "paper-room: how many of its unknown boxes O1, O2 stand in the room (0..2, default 2)")
+      ->check(CLI::Range(0, 2));
+  app.add_option("--scenario-seed", o.scenario_seed, "random, docked: the scenario's seed (as fastnav sim --seed; default 1)");
   app.add_option("--resolution", resolution,
                  "metres per cell of a Moving AI map or an image, and ARIA's raster (default 0.1)");
   app.add_option("--start", start,

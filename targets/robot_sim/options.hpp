@@ -13,6 +13,11 @@ struct Options {
   std::uint16_t tcp_port = 8101;  ///< 0: the OS picks one (printed)
   std::string pty_link;
   std::string world_file;          ///< empty: the built-in 8 m x 6 m room; else any map app/maps reads
+  /// A built-in scenario's ground truth as the world (app/scenarios' names: paper-room, random,
+  /// ...), the robot at its start; empty: --world or the default room.
+  std::string scenario;
+  int obstacles = 2;               ///< paper-room: its unknown boxes, 0..2
+  std::uint64_t scenario_seed = 1; ///< random, docked: which one
   float resolution_m = 0.1F;
   bool has_start = false;          ///< else the world's middle, heading 0
   float start_x_m = 0.0F, start_y_m = 0.0F, start_heading_deg = 0.0F;  ///< map-frame metres, degrees

@@ -121,6 +121,15 @@ void HostLinkService::answer(const hl::Received& request, const hl::Frame& reply
 std::optional<hl::ErrorCode> HostLinkService::apply(hl::MessageType type, std::span<const std::uint8_t> payload,
                                                     hal::Micros now_us) noexcept {
   switch (type) {
+    case hl::MessageType::map_begin:
+    case hl::MessageType::map_data:
+    case hl::MessageType::map_end:
+    case hl::MessageType::set_start:
+    case hl::MessageType::set_goal:
+    case hl::MessageType::stop: ++stats_.commands; break;
+    default: break;
+  }
+  switch (type) {
     case hl::MessageType::map_begin: return map_begin(payload);
     case hl::MessageType::map_data: return map_data(payload);
     case hl::MessageType::map_end: return map_end(payload);
@@ -222,13 +231,16 @@ std::optional<hl::ErrorCode> HostLinkService::set_start(std::span<const std::uin
 std::optional<hl::ErrorCode> HostLinkService::set_goal(std::span<const std::uint8_t> payload) noexcept {
   const std::optional<hl::Point> goal = hl::decode_set_goal(payload);
   if (!goal) return hl::ErrorCode::malformed;
+  return start_run(metres(goal->x_mm, goal->y_mm));
+}
+
+std::optional<hl::ErrorCode> HostLinkService::start_run(const core::Vec2& goal) noexcept {
   if (control_.running()) return hl::ErrorCode::busy;
   if (!map_complete_) return hl::ErrorCode::no_map;
   if (!fresh_start_ && !ran_on_map_) return hl::ErrorCode::no_start;
-  const core::Vec2 at = metres(goal->x_mm, goal->y_mm);
-  if (!map_.view().contains(frame_.cell_of(at))) return hl::ErrorCode::outside_map;
+  if (!map_.view().contains(frame_.cell_of(goal))) return hl::ErrorCode::outside_map;
   const std::optional<core::Pose2> start = fresh_start_ ? std::optional<core::Pose2>(start_) : std::nullopt;
-  const std::optional<hl::ErrorCode> refused = control_.start_run(map_.view(), frame_, start, at);
+  const std::optional<hl::ErrorCode> refused = control_.start_run(map_.view(), frame_, start, goal);
   if (!refused) {
     fresh_start_ = false;
     ran_on_map_ = true;

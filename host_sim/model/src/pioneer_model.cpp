@@ -175,6 +175,7 @@ void PioneerModel::move(float dt_s) noexcept {
   const float turn = w_ * dt_s;
   const core::Vec2 travel = (v_ * dt_s) * core::direction(truth_.heading + 0.5F * turn);
   const float radius = params_.robot.body.radius_m;
+  const bool was_stalled = stalled_;
   stalled_ = false;
   front_bumpers_ = 0;
   rear_bumpers_ = 0;
@@ -193,6 +194,7 @@ void PioneerModel::move(float dt_s) noexcept {
       travel_fraction_ = free;
       stalled_ = true;
       ++stalled_steps_;
+      if (!was_stalled) ++contact_episodes_;
       const bool forward = v_ > 0.0F;
       press_bumpers(contact.nearest, forward);
       const bool stops = bump_stall_ == BumpStall::both ||

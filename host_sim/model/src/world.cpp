@@ -24,6 +24,14 @@ World::World() : grid_(make_grid(1, 1)) {}
 World::World(std::unique_ptr<WorldGrid> grid, core::GridFrame frame) noexcept
     : grid_(std::move(grid)), frame_(frame) {}
 
+std::optional<World> World::copy_of(const core::GridView& map, const core::GridFrame& frame) {
+  auto grid = std::make_unique<WorldGrid>();
+  if (grid->resize(map.width, map.height) != core::GridStatus::ok) return std::nullopt;
+  for (std::int32_t y = 0; y < map.height; ++y)
+    for (std::int32_t x = 0; x < map.width; ++x) grid->set({x, y}, map.at({x, y}));
+  return World(std::move(grid), frame);
+}
+
 World World::room(float width_m, float height_m, float resolution_m) {
   const float res = resolution_m > 0.0F ? resolution_m : 0.1F;
   const std::int32_t w = cells_for(width_m, res), h = cells_for(height_m, res);

@@ -31,6 +31,9 @@ inline constexpr CellBox kO2{33, 46, 38, 51};
 inline constexpr core::CellXY kStartCell{10, 10};  // R = (1, 1) m
 inline constexpr core::CellXY kGoalCell{50, 70};   // D = (5, 7) m
 inline constexpr float kStartHeadingRad = core::deg_to_rad(90.0F);
+/// R and D in metres (the cells above hold them; the controller is given the points).
+inline constexpr float kStartXM = 1.0F, kStartYM = 1.0F;
+inline constexpr float kGoalXM = 5.0F, kGoalYM = 7.0F;
 
 using PaddedMap = std::array<core::Cost, kPaddedCells>;
 

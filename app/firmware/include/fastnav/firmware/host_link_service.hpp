@@ -21,6 +21,9 @@ struct HostLinkStats {
   std::uint32_t telemetry_sent = 0;
   std::uint32_t send_failures = 0; ///< replies the UART did not take in time
   std::uint32_t retries = 0;       ///< requests received again, answered with the same reply
+  /// Requests that change the map, the start or the run (map_*, set_start, set_goal, stop),
+  /// applied or refused; hello, status and subscribe do not count.
+  std::uint32_t commands = 0;
 };
 
 class HostLinkService {
@@ -40,6 +43,11 @@ class HostLinkService {
   /// Loads a map the image carries (its compiled-in default) as if uploaded, with a start.
   /// False if it does not fit the store. O(cells).
   bool load_map(const core::GridView& map, const core::GridFrame& frame, const core::Pose2& start) noexcept;
+
+  /// Starts a run to `goal` on the map held, as a set_goal request does (the image's
+  /// compiled-in run): nullopt when it started, else the error the request would be refused
+  /// with. O(1) plus the controller's start.
+  std::optional<host_link::ErrorCode> start_run(const core::Vec2& goal) noexcept;
 
   /// Reads what the host sent (never waits), answers every complete request, and sends
   /// telemetry when it is due. O(kMaxBytesPerPoll + cells of the map chunks received).

@@ -143,6 +143,8 @@ class PioneerModel {
   const World& world() const noexcept { return *world_; }
   /// Steps whose translation was blocked by contact, since construction.
   std::uint64_t stalled_steps() const noexcept { return stalled_steps_; }
+  /// Collisions since construction: blocked steps that follow a step that was not blocked.
+  std::uint64_t contact_episodes() const noexcept { return contact_episodes_; }
 
  private:
   float rotation_demand(float dt_s) const noexcept;
@@ -173,6 +175,7 @@ class PioneerModel {
   std::uint8_t front_bumpers_ = 0, rear_bumpers_ = 0;
   BumpStall bump_stall_ = BumpStall::none;
   std::uint64_t stalled_steps_ = 0;
+  std::uint64_t contact_episodes_ = 0;
 };
 
 }  // namespace fastnav::host_sim

@@ -4,6 +4,7 @@
 // and the sonars see it. Host code: the up-to-1024x1024 grid lives on the heap.
 #include <cstdint>
 #include <memory>
+#include <optional>
 
 #include "fastnav/core/disc_contact.hpp"
 #include "fastnav/core/geometry.hpp"
@@ -28,6 +29,10 @@ class World {
   /// lethal, the rest free; origin at (0, 0). Sizes are rounded to whole cells (at least 3)
   /// and capped at kMaxWorldSide. O(cells).
   static World room(float width_m, float height_m, float resolution_m = 0.1F);
+  /// A world of `map`'s cells (any cost above free_space but below lethal is free to drive on,
+  /// as the model only collides with lethal cells) in `frame`; nullopt when the map is wider
+  /// or taller than kMaxWorldSide. O(cells).
+  static std::optional<World> copy_of(const core::GridView& map, const core::GridFrame& frame);
 
   core::GridView view() const noexcept { return grid_->view(); }
   const core::GridFrame& frame() const noexcept { return frame_; }
