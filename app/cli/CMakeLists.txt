@@ -14,6 +14,7 @@ fastnav_add_module(cli
     src/cmd_occupancy_eval.cpp
     src/cmd_replan_bench.cpp
     src/cmd_sim.cpp
+    src/cmd_scenario.cpp
     src/sim_run.cpp
     src/map_input.cpp
     src/cmd_plan.cpp

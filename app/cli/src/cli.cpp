@@ -132,6 +132,21 @@ void Tool::add_host_commands() {
   o->add_flag("--json", occ.json, "print one JSON object");
   o->callback([&] { rc = occupancy_eval_command(occ, platform); });
 
+  ScenarioArgs& scenario = t.keep<ScenarioArgs>();
+  auto* sc = app.add_subcommand("scenario", "describe a built-in scenario (size, start, goal, reachable in the truth) and write its maps");
+  sc->add_option("name", scenario.name, "paper-room, random, docked, office-1000, two-room-office")
+      ->required()
+      ->check(CLI::IsMember({"paper-room", "random", "docked", "office-1000", "two-room-office"}));
+  sc->add_option("--obstacles", scenario.obstacles, "paper-room: unknown obstacles, 0, 1 (O1) or 2 (O1 and O2, default)")
+      ->check(CLI::IsMember({0, 1, 2}));
+  sc->add_option("--seed", scenario.seed, "random, docked: which one (as fastnav sim --seed)");
+  sc->add_option("--write-known", scenario.write_known, "write the map the controller is given as a ROS map (YAML + PGM)")
+      ->option_text("FILE.yaml");
+  sc->add_option("--write-truth", scenario.write_truth, "write the ground truth (with the obstacles the map lacks) likewise")
+      ->option_text("FILE.yaml");
+  sc->add_flag("--json", scenario.json, "print one JSON object");
+  sc->callback([&] { rc = scenario_command(scenario, platform); });
+
   SimArgs& sim = t.keep<SimArgs>();
   std::string& seeds = t.keep<std::string>();
   auto* si = app.add_subcommand("sim", "the navigation controller on the built-in host simulator (the main job)");

@@ -66,6 +66,17 @@ struct SimArgs {
 };
 int sim_command(const SimArgs& args, const Platform& platform);
 
+struct ScenarioArgs {
+  std::string name = "paper-room";  ///< as fastnav sim --scenario
+  int obstacles = 2;                ///< paper-room
+  std::uint64_t seed = 1;           ///< random, docked
+  std::string write_known;          ///< the known map as a ROS map (YAML + PGM), if set
+  std::string write_truth;          ///< the ground truth, likewise
+  bool json = false;
+};
+/// `fastnav scenario NAME`: describes a built-in scenario and writes its maps.
+int scenario_command(const ScenarioArgs& args, const Platform& platform);
+
 struct ReplanBenchArgs {
   std::string map;             ///< a Moving AI .map file; empty: an office floor generated from the seed
   std::size_t episodes = 10;

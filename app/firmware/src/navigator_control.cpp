@@ -46,6 +46,9 @@ std::optional<hl::ErrorCode> NavigatorControl::start_run(const core::GridView& m
                                                          const std::optional<core::Pose2>& start,
                                                          const core::Vec2& goal) noexcept {
   if (running_) return hl::ErrorCode::busy;
+  // A STOP first: a run begins from rest, and only on a link that is open (a run started on a
+  // link still handshaking would end in a link fault).
+  if (robot_.stop() != hal::BaseStatus::ok) return hl::ErrorCode::no_robot;
   map_ = map;
   nav::NavigatorSetup setup;
   setup.known_map = &map_;

@@ -23,4 +23,24 @@ core::GridFrame core_frame(const MapFrame& frame) noexcept {
   return f;
 }
 
+MapFrame map_frame(const core::GridFrame& frame) noexcept {
+  MapFrame f;
+  f.resolution_m = static_cast<double>(frame.resolution_m);
+  f.origin_x_m = static_cast<double>(frame.origin_m.x());
+  f.origin_y_m = static_cast<double>(frame.origin_m.y());
+  return f;
+}
+
+GridMap to_grid_map(const core::GridView& grid) {
+  GridMap m;
+  m.width = grid.width;
+  m.height = grid.height;
+  m.cells.resize(static_cast<std::size_t>(grid.width) * static_cast<std::size_t>(grid.height));
+  for (std::int32_t row = 0; row < grid.height; ++row)
+    for (std::int32_t x = 0; x < grid.width; ++x)
+      m.cells[static_cast<std::size_t>(row) * static_cast<std::size_t>(grid.width) + static_cast<std::size_t>(x)] =
+          grid.at(core_cell(grid.height, {x, row}));
+  return m;
+}
+
 }  // namespace fastnav::maps

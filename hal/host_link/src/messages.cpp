@@ -110,6 +110,7 @@ const char* to_string(ErrorCode e) noexcept {
     case ErrorCode::outside_map: return "outside_map";
     case ErrorCode::no_map: return "no_map";
     case ErrorCode::no_start: return "no_start";
+    case ErrorCode::no_robot: return "no_robot";
   }
   return "unknown";
 }

@@ -3,7 +3,8 @@
 // robot (the Pioneer protocol through the threadless client), UART1 the host link (map upload,
 // start, goal, stop, status, telemetry), and the one navigator runs a control cycle per turn
 // of the main loop in static storage sized for the paper room. With no host command it drives
-// its compiled-in default, the paper room from R to D, once the robot answers.
+// its compiled-in default, the paper room from R to D, once the robot answers (and 2 s after
+// boot at the earliest, so a host that uploads a map takes over first).
 // No semihosting: the image runs as on a board, and says everything over the host link.
 #include <cstdint>
 #include <optional>
@@ -33,6 +34,9 @@ constexpr std::uint16_t kFirmwareVersion = 0x0001;
 constexpr hal::Micros kConnectWindowUs = 30 * hal::kMicrosPerSecond;
 /// The link's tick while no run goes (keep-alive, handshake): short, so the host link is served.
 constexpr hal::Micros kIdleTickUs = 10 * hal::kMicrosPerMilli;
+/// The compiled-in run waits this long after boot for a host to take over (any command of
+/// the host link's that changes the map, the start or the run cancels it).
+constexpr hal::Micros kDefaultRunDelayUs = 2 * hal::kMicrosPerSecond;
 
 // Everything in .bss: the storage first, since it is most of the image's RAM.
 FirmwareStorage storage;
@@ -87,7 +91,7 @@ int fastnav_main() noexcept {
     const pioneer::LinkPhase phase = fw.robot.phase();
     if (phase == pioneer::LinkPhase::disconnected || phase == pioneer::LinkPhase::refused) {
       fw.robot.begin_connect(kConnectWindowUs);
-    } else if (phase == pioneer::LinkPhase::open && default_run_pending) {
+    } else if (phase == pioneer::LinkPhase::open && default_run_pending && b.clock().now_us() >= kDefaultRunDelayUs) {
       default_run_pending = false;
       if (fw.host_link.stats().commands == 0) (void)fw.host_link.start_run(core::Vec2{kGoalXM, kGoalYM});
     }

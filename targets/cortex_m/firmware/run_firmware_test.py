@@ -3,6 +3,7 @@
 
 Usage: run_firmware_test.py --qemu QEMU --image ELF --robot-sim SIM --fastnav FASTNAV
                             [--timeout S] paper-room [--obstacles N]
+       run_firmware_test.py ... rooms --seeds N,N,... [--parallel K]
 
 paper-room  the simulator serves the paper's room with O1 and O2 (the firmware's compiled-in
             map lacks them) and the robot at R; UART0 of the board is the simulator's TCP
@@ -10,6 +11,14 @@ paper-room  the simulator serves the paper's room with O1 and O2 (the firmware's
             host command is sent: the image drives its compiled-in default run, R to D. Passes
             when the board reports `arrived` and the simulator's ground truth (its JSON line
             on SIGTERM) is within 0.25 m of D with no collision.
+
+rooms       for each seed, `fastnav scenario random --seed N` writes the room's known map; the
+            simulator serves its ground truth (unknown boxes included) with the robot at its
+            start; `fastnav mcu upload` sends the map and the start over UART1 and `fastnav mcu
+            goal` the goal (asked again while the board answers no_robot, its robot link still
+            handshaking). Passes when every room's verdict is right: a goal the truth lets the
+            robot reach is `arrived` within 0.25 m in truth, any other is `unreachable`; and no
+            room has a collision. K rooms run at once (each its own simulator and board).
 
 Everything runs under the hard time-out; a failure says which part failed (the robot's UART,
 the host link, the controller's state) with the last status and the simulator's log.
@@ -168,6 +177,115 @@ def paper_room(args: argparse.Namespace, deadline: float) -> None:
         sim.stop()
 
 
+def wait_for_port(port: int, qemu: Process, deadline: float) -> None:
+    """Until QEMU's UART1 server accepts (it listens once QEMU is up)."""
+    while time.monotonic() < deadline:
+        if qemu.process.poll() is not None:
+            raise Failure(f"qemu exited {qemu.process.returncode} at start")
+        try:
+            with socket.create_connection(("127.0.0.1", port), timeout=1.0):
+                return
+        except OSError:
+            time.sleep(0.05)
+    raise Failure("UART1 (the host link): QEMU never listened")
+
+
+def run(command: list[str], timeout: float = 30.0) -> subprocess.CompletedProcess:
+    return subprocess.run(command, capture_output=True, text=True, timeout=timeout)
+
+
+def room(args: argparse.Namespace, seed: int, workdir: str, deadline: float) -> str:
+    """One random room over the host link; returns a line saying how it went, raises Failure."""
+    info = run([args.fastnav, "scenario", "random", "--seed", str(seed), "--json",
+                "--write-known", os.path.join(workdir, f"room-{seed}.yaml")])
+    if info.returncode != 0:
+        raise Failure(f"seed {seed}: fastnav scenario failed: {info.stderr.strip()}")
+    scenario = json.loads(info.stdout)
+    robot_port, host_port = free_port(), free_port()
+    link = f"tcp:127.0.0.1:{host_port}"
+    sim = Process(f"robot-sim {seed}", [args.robot_sim, "--tcp", f"127.0.0.1:{robot_port}", "--scenario", "random",
+                                        "--scenario-seed", str(seed), "--seed", str(seed)])
+    qemu = None
+    state = "not started"
+    try:
+        sim.wait_for_line("listening on tcp", min(deadline, time.monotonic() + 10))
+        qemu = Process(f"qemu {seed}", [args.qemu, "-M", "mps2-an386", "-nographic", "-monitor", "none",
+                                        "-serial", f"tcp:127.0.0.1:{robot_port}",
+                                        "-serial", f"tcp:127.0.0.1:{host_port},server,nowait", "-kernel", args.image])
+        wait_for_port(host_port, qemu, deadline)
+        start = f"{scenario['start_x_m']:.4f},{scenario['start_y_m']:.4f},{scenario['start_heading_deg']:.3f}"
+        up = run([args.fastnav, "mcu", "upload", "--link", link, "--map", os.path.join(workdir, f"room-{seed}.yaml"),
+                  "--start", start, "--connect-timeout", "5"], timeout=60)
+        if up.returncode != 0:
+            raise Failure(f"seed {seed}: UART1 (the host link): the upload failed: {up.stderr.strip()}")
+        goal = f"{scenario['goal_x_m']:.4f},{scenario['goal_y_m']:.4f}"
+        while True:
+            g = run([args.fastnav, "mcu", "goal", "--link", link, "--goal", goal])
+            if g.returncode == 0:
+                break
+            if "no_robot" not in g.stderr:
+                raise Failure(f"seed {seed}: UART1 (the host link): the goal was refused: {g.stderr.strip()}")
+            if time.monotonic() > deadline:
+                raise Failure(f"seed {seed}: UART0 (the robot): the board's robot link never opened; {uart0_state(sim)}")
+            time.sleep(0.5)
+        last = None
+        while time.monotonic() < deadline:
+            status = mcu_status(args.fastnav, host_port)
+            if status is not None:
+                last = status
+                state = status["state"]
+                if state in TERMINAL:
+                    break
+            time.sleep(1.0)
+        else:
+            raise Failure(f"seed {seed}: time-out in state '{state}'; {uart0_state(sim)}; last status {json.dumps(last)}")
+        sim.stop()
+        truth = truth_of(sim)
+        error = math.hypot(truth["true_x_m"] - scenario["goal_x_m"], truth["true_y_m"] - scenario["goal_y_m"])
+        reachable = scenario["goal_reachable_in_truth"]
+        said = (f"seed {seed} ({scenario['width']} x {scenario['height']}, goal {'reachable' if reachable else 'unreachable'}"
+                f" in truth): board '{state}' after {last['time_s']:.1f} s, {last['replans']} replans, "
+                f"{last['recoveries']} recoveries{', reason ' + repr(last['reason']) if last['reason'] else ''}; "
+                f"truth {error:.3f} m from the goal, {truth['collisions']} collisions")
+        if reachable and state != "arrived":
+            raise Failure(said + ": WRONG, the goal is reachable")
+        if reachable and error > ARRIVAL_TOLERANCE_M:
+            raise Failure(said + f": the robot truly stands farther than {ARRIVAL_TOLERANCE_M} m from the goal")
+        if not reachable and state != "unreachable":
+            raise Failure(said + ": WRONG, the goal is unreachable in truth")
+        if truth["collisions"] != 0:
+            raise Failure(said + ": a collision in the ground truth")
+        return said
+    except Failure as f:
+        raise Failure(f"{f}\n{sim.tail()}" + (f"\n{qemu.tail()}" if qemu is not None else ""))
+    finally:
+        if qemu is not None:
+            qemu.stop(signal.SIGKILL)
+        sim.stop()
+
+
+def rooms(args: argparse.Namespace, deadline: float) -> None:
+    import concurrent.futures
+    import tempfile
+    seeds = [int(s) for s in args.seeds.split(",") if s]
+    failures: list[str] = []
+    with tempfile.TemporaryDirectory() as workdir, \
+            concurrent.futures.ThreadPoolExecutor(max_workers=args.parallel) as pool:
+        futures = {pool.submit(room, args, seed, workdir, deadline): seed for seed in seeds}
+        for future in concurrent.futures.as_completed(futures):
+            try:
+                print(f"run_firmware_test: {future.result()}", flush=True)
+            except Failure as f:
+                print(f"run_firmware_test: FAIL: {f}", flush=True)
+                failures.append(str(futures[future]))
+            except (subprocess.TimeoutExpired, OSError, KeyError, ValueError) as e:
+                print(f"run_firmware_test: FAIL: seed {futures[future]}: {e!r}", flush=True)
+                failures.append(str(futures[future]))
+    if failures:
+        raise Failure(f"{len(failures)} of {len(seeds)} rooms failed: seeds {', '.join(failures)}")
+    print(f"run_firmware_test: all {len(seeds)} rooms right")
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--qemu", required=True)
@@ -176,12 +294,19 @@ def main() -> int:
     parser.add_argument("--fastnav", required=True)
     parser.add_argument("--timeout", type=float, default=240.0)
     parser.add_argument("--obstacles", type=int, default=2)
-    parser.add_argument("test", choices=["paper-room"])
+    parser.add_argument("--seeds", default="", help="rooms: the random scenarios' seeds, comma-separated")
+    parser.add_argument("--parallel", type=int, default=3, help="rooms: how many run at once")
+    parser.add_argument("test", choices=["paper-room", "rooms"])
     args = parser.parse_args()
     deadline = time.monotonic() + args.timeout
     try:
-        paper_room(args, deadline)
-    except Failure:
+        if args.test == "paper-room":
+            paper_room(args, deadline)
+        else:
+            rooms(args, deadline)
+    except Failure as f:
+        if args.test == "rooms":
+            print(f"run_firmware_test: FAIL: {f}")
         return 1
     print("run_firmware_test: PASS")
     return 0

@@ -22,7 +22,8 @@ class NavigatorControl final : public BoardControl {
   bool running() const noexcept override { return running_; }
   /// Navigator::start on `map` (which must stay unchanged while the run goes: the host link's
   /// store refuses uploads then); a nullopt start goes on from the pose the last run ended at.
-  /// busy while a run goes; map_too_large, outside_map or malformed for what start() refuses.
+  /// busy while a run goes; no_robot unless the robot's link is open (the robot is told STOP
+  /// first); map_too_large, outside_map or malformed for what start() refuses.
   /// O(cells x inflation area) for the costmap; allocates nothing.
   std::optional<host_link::ErrorCode> start_run(const core::GridView& map, const core::GridFrame& frame,
                                                 const std::optional<core::Pose2>& start,

@@ -22,6 +22,13 @@ std::string check_core_frame(const MapFrame& frame);
 /// The core frame of a map of `frame` (same resolution and origin). O(1).
 core::GridFrame core_frame(const MapFrame& frame) noexcept;
 
+/// The file frame of a core frame (same resolution and origin, no yaw). O(1).
+MapFrame map_frame(const core::GridFrame& frame) noexcept;
+
+/// A core grid's cells as a file's grid (top row first), for the map writers: the inverse of
+/// to_core_grid. O(cells); allocates the cells.
+GridMap to_grid_map(const core::GridView& grid);
+
 /// File cell <-> core cell of a map `map_height` rows high (the same function both ways). O(1).
 constexpr core::CellXY core_cell(std::int32_t map_height, core::CellXY cell) noexcept {
   return {cell.x, map_height - 1 - cell.y};

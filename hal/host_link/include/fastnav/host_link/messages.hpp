@@ -58,6 +58,7 @@ enum class ErrorCode : std::uint8_t {
   outside_map = 9,      ///< a start outside the map or in an obstacle, or a goal outside the map
   no_map = 10,          ///< no complete map yet
   no_start = 11,        ///< a goal before any start on this map
+  no_robot = 12,        ///< a goal while the robot's link is not open (connecting, or lost)
 };
 /// "unknown_type", "malformed", ...; "unknown" otherwise. O(1).
 const char* to_string(ErrorCode e) noexcept;
