@@ -7,5 +7,7 @@ fastnav_add_module(firmware STATIC_RULES
   DEPENDS fastnav::core fastnav::hal fastnav::host_link fastnav::navigator)
 
 fastnav_add_tests(firmware_tests PREFIX "firmware: " COUNT_ALLOCATIONS
-  SOURCES tests/test_host_link_service.cpp
-  DEPENDS fastnav::firmware)
+  SOURCES
+    tests/test_host_link_service.cpp
+    tests/test_navigator_control.cpp  # over the host simulator's robot base
+  DEPENDS fastnav::firmware fastnav::host_sim)
