@@ -9,5 +9,6 @@ fastnav_add_module(firmware STATIC_RULES
 fastnav_add_tests(firmware_tests PREFIX "firmware: " COUNT_ALLOCATIONS
   SOURCES
     tests/test_host_link_service.cpp
+    tests/test_cycle_times.cpp
     tests/test_navigator_control.cpp  # over the host simulator's robot base
   DEPENDS fastnav::firmware fastnav::host_sim)

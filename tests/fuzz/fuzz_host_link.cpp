@@ -54,6 +54,7 @@ void decode_every_way(const hl::Received& got) {
   if (const auto m = hl::decode_subscribe(p)) check(same(payload_of(hl::encode_subscribe(s, *m)), p));
   if (const auto m = hl::decode_ack(p)) check(same(payload_of(hl::encode_ack(s, *m)), p));
   if (const auto m = hl::decode_error(p)) check(same(payload_of(hl::encode_error(s, *m)), p));
+  if (const auto m = hl::decode_health(p)) check(same(payload_of(hl::encode_health(s, *m)), p));
   if (const auto m = hl::decode_status(p)) {
     check(m->reason_length <= hl::kMaxReason);
     check(static_cast<std::uint8_t>(m->state) <= static_cast<std::uint8_t>(hl::BoardState::fault));

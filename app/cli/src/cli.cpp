@@ -37,9 +37,9 @@ core::Heuristic heuristic_from(const std::string& name) {
   return heuristic_names().at(lower);
 }
 
-/// `fastnav mcu hello|status|upload|goal|stop|watch --link ENDPOINT`: the firmware's host link.
+/// `fastnav mcu hello|status|health|upload|goal|stop|watch --link ENDPOINT`: the firmware's host link.
 void add_mcu_command(CLI::App& app, McuArgs& mcu, const std::string& endpoint_forms, int& rc, const Platform& platform) {
-  auto* mc = app.add_subcommand("mcu", "command the firmware over its host link: hello, status, upload, goal, stop, watch");
+  auto* mc = app.add_subcommand("mcu", "command the firmware over its host link: hello, status, health, upload, goal, stop, watch");
   mc->require_subcommand(1);
   const auto add_common = [&](CLI::App* sub) {
     sub->add_option("--link", mcu.link, "the board's host link: " + endpoint_forms)->required()->option_text("ENDPOINT");
@@ -57,6 +57,7 @@ void add_mcu_command(CLI::App& app, McuArgs& mcu, const std::string& endpoint_fo
   };
   add_common(mc->add_subcommand("hello", "the board's protocol and firmware versions and its map capacity"));
   add_common(mc->add_subcommand("status", "the controller's state, pose, goal, counters and reason"));
+  add_common(mc->add_subcommand("health", "the board's control-cycle times (p50, p99, max), RAM, stack high-water and resets"));
   auto* up = mc->add_subcommand("upload", "upload a known map (and a start pose); refused while a run goes");
   add_common(up);
   up->add_option("--map", mcu.map, known_map_help())->required()->option_text("FILE");

@@ -132,6 +132,32 @@ int mcu_command(const McuArgs& a, const Platform& p) {
     }
     return 0;
   }
+  if (a.action == "health") {
+    const auto r = board.health();
+    if (!r) return fail(a, r);
+    const hl::Health& h = *r.value;
+    if (a.json) {
+      std::printf("%s\n", nlohmann::json{{"cycles", h.cycles},
+                                         {"cycle_p50_us", h.cycle_p50_us},
+                                         {"cycle_p99_us", h.cycle_p99_us},
+                                         {"cycle_max_us", h.cycle_max_us},
+                                         {"plan_max_us", h.plan_max_us},
+                                         {"ram_bytes", h.ram_bytes},
+                                         {"stack_bytes", h.stack_bytes},
+                                         {"stack_used_bytes", h.stack_used_bytes},
+                                         {"boots", h.boots},
+                                         {"last_fault", h.last_fault}}
+                              .dump()
+                              .c_str());
+    } else {
+      std::printf("%u control cycles: compute p50 <= %u us, p99 <= %u us, max %u us; longest plan %u us; RAM %u bytes, "
+                  "stack %u of %u bytes used; boot %u, last fault %u\n",
+                  h.cycles, h.cycle_p50_us, h.cycle_p99_us, h.cycle_max_us, h.plan_max_us, h.ram_bytes, h.stack_used_bytes,
+                  h.stack_bytes, h.boots, h.last_fault);
+    }
+    std::fflush(stdout);
+    return 0;
+  }
   if (a.action == "status") {
     const auto r = board.status();
     if (!r) return fail(a, r);

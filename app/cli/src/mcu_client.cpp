@@ -112,6 +112,16 @@ hal::Result<hl::Status> McuClient::status() {
   return hal::Result<hl::Status>::success(*m);
 }
 
+hal::Result<hl::Health> McuClient::health() {
+  hal::Result<Reply> reply =
+      transact(hl::MessageType::health_request, [](std::uint8_t s) { return hl::encode_health_request(s); });
+  if (!reply) return hal::Result<hl::Health>::failure(reply.error, reply.kind);
+  const auto m = reply.value->type == static_cast<std::uint8_t>(hl::MessageType::health) ? hl::decode_health(reply.value->payload)
+                                                                                         : std::nullopt;
+  if (!m) return hal::Result<hl::Health>::failure("the board's answer to health_request is not a health reply");
+  return hal::Result<hl::Health>::success(*m);
+}
+
 hal::Result<std::size_t> McuClient::upload(const core::GridView& map, const core::GridFrame& frame) {
   using R = hal::Result<std::size_t>;
   const double resolution_mm = std::round(static_cast<double>(frame.resolution_m) * 1000.0);

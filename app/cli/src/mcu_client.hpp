@@ -29,6 +29,7 @@ class McuClient {
 
   hal::Result<host_link::HelloReply> hello();
   hal::Result<host_link::Status> status();
+  hal::Result<host_link::Health> health();
   /// Uploads `map` (the frame places it; its cells as the core's costs): map_begin, chunks,
   /// map_end with the cells' CRC. The value is the number of chunks sent.
   hal::Result<std::size_t> upload(const core::GridView& map, const core::GridFrame& frame);

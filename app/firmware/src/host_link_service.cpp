@@ -19,8 +19,8 @@ core::Vec2 metres(std::int32_t x_mm, std::int32_t y_mm) noexcept {
 }  // namespace
 
 HostLinkService::HostLinkService(hal::ByteStream& link, MapStore& map, BoardControl& control,
-                                 std::uint16_t firmware_version) noexcept
-    : link_(link), map_(map), control_(control), firmware_version_(firmware_version) {}
+                                 std::uint16_t firmware_version, const BoardHealth* health) noexcept
+    : link_(link), map_(map), control_(control), firmware_version_(firmware_version), health_(health) {}
 
 bool HostLinkService::load_map(const core::GridView& map, const core::GridFrame& frame,
                                const core::Pose2& start) noexcept {
@@ -88,6 +88,13 @@ void HostLinkService::handle(const hl::Received& request, hal::Micros now_us) no
     } else {
       send(hl::encode_hello_reply(request.sequence,
                                   {hl::kProtocolVersion, firmware_version_, static_cast<std::uint16_t>(map_.max_side())}));
+      return;
+    }
+  } else if (type == hl::MessageType::health_request && health_ != nullptr) {
+    if (!request.payload.empty()) {
+      error = hl::ErrorCode::malformed;
+    } else {
+      send(hl::encode_health(request.sequence, health_->health()));
       return;
     }
   } else if (type == hl::MessageType::status_request) {

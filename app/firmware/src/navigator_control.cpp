@@ -59,6 +59,7 @@ std::optional<hl::ErrorCode> NavigatorControl::start_run(const core::GridView& m
   const nav::StartError error = navigator_.start(setup);
   if (error != nav::StartError::none) return refusal(error);
   goal_ = goal;
+  cycles_seen_ = 0;
   running_ = true;
   stopped_ = false;
   return std::nullopt;
@@ -73,7 +74,13 @@ void NavigatorControl::stop() noexcept {
 
 bool NavigatorControl::step() noexcept {
   if (!running_) return false;
-  if (nav::is_terminal(navigator_.step())) running_ = false;
+  const nav::NavState state = navigator_.step();
+  const nav::NavReport& r = navigator_.report();
+  if (r.cycles != cycles_seen_) {  // the step had a robot state: a control cycle was computed
+    cycles_seen_ = r.cycles;
+    cycle_times_.add(r.last_cycle_us);
+  }
+  if (nav::is_terminal(state)) running_ = false;
   return true;
 }
 

@@ -1,6 +1,7 @@
 #include "fastnav/host_link/messages.hpp"
 
 #include <algorithm>
+#include <initializer_list>
 
 namespace fastnav::host_link {
 namespace {
@@ -88,6 +89,8 @@ const char* to_string(MessageType t) noexcept {
     case MessageType::stop: return "stop";
     case MessageType::status_request: return "status_request";
     case MessageType::subscribe: return "subscribe";
+    case MessageType::health_request: return "health_request";
+    case MessageType::health: return "health";
     case MessageType::ack: return "ack";
     case MessageType::hello_reply: return "hello_reply";
     case MessageType::status: return "status";
@@ -137,6 +140,16 @@ void Status::set_reason(std::string_view text) noexcept {
 Frame encode_hello(std::uint8_t seq) noexcept { return empty_message(MessageType::hello, seq); }
 Frame encode_stop(std::uint8_t seq) noexcept { return empty_message(MessageType::stop, seq); }
 Frame encode_status_request(std::uint8_t seq) noexcept { return empty_message(MessageType::status_request, seq); }
+Frame encode_health_request(std::uint8_t seq) noexcept { return empty_message(MessageType::health_request, seq); }
+
+Frame encode_health(std::uint8_t seq, const Health& m) noexcept {
+  Writer w;
+  for (const std::uint32_t v : {m.cycles, m.cycle_p50_us, m.cycle_p99_us, m.cycle_max_us, m.plan_max_us, m.ram_bytes,
+                                m.stack_bytes, m.stack_used_bytes, m.boots})
+    w.u32(v);
+  w.u8(m.last_fault);
+  return frame(MessageType::health, seq, w);
+}
 
 Frame encode_hello_reply(std::uint8_t seq, const HelloReply& m) noexcept {
   Writer w;
@@ -217,6 +230,17 @@ Frame encode_status(std::uint8_t seq, const Status& m, bool telemetry) noexcept 
   w.u8(static_cast<std::uint8_t>(n));
   w.bytes(std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(m.reason.data()), n));
   return frame(telemetry ? MessageType::telemetry : MessageType::status, seq, w);
+}
+
+std::optional<Health> decode_health(std::span<const std::uint8_t> p) noexcept {
+  if (p.size() != 37) return std::nullopt;
+  Reader r(p);
+  Health m;
+  for (std::uint32_t* v : {&m.cycles, &m.cycle_p50_us, &m.cycle_p99_us, &m.cycle_max_us, &m.plan_max_us, &m.ram_bytes,
+                           &m.stack_bytes, &m.stack_used_bytes, &m.boots})
+    *v = r.u32();
+  m.last_fault = r.u8();
+  return m;
 }
 
 std::optional<HelloReply> decode_hello_reply(std::span<const std::uint8_t> p) noexcept {

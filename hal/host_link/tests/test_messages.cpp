@@ -110,6 +110,31 @@ TEST_CASE("messages: every request and reply round-trips") {
   }
 }
 
+TEST_CASE("messages: a health reply round-trips every field, and only its exact length decodes") {
+  const hl::Health h{123456, 180, 2900, 41000, 38000, 131000, 8192, 3100, 7, 9};
+  const Back b = read_back(hl::encode_health(12, h));
+  CHECK(b.type == 0x8A);
+  CHECK(b.sequence == 12);
+  REQUIRE(b.payload.size() == 37);
+  const auto m = hl::decode_health(b.payload);
+  REQUIRE(m);
+  CHECK(m->cycles == 123456);
+  CHECK(m->cycle_p50_us == 180);
+  CHECK(m->cycle_p99_us == 2900);
+  CHECK(m->cycle_max_us == 41000);
+  CHECK(m->plan_max_us == 38000);
+  CHECK(m->ram_bytes == 131000);
+  CHECK(m->stack_bytes == 8192);
+  CHECK(m->stack_used_bytes == 3100);
+  CHECK(m->boots == 7);
+  CHECK(m->last_fault == 9);
+  std::vector<std::uint8_t> longer(b.payload.begin(), b.payload.end());
+  longer.push_back(0);
+  CHECK_FALSE(hl::decode_health(longer));
+  CHECK_FALSE(hl::decode_health(std::span<const std::uint8_t>(b.payload.data(), 36)));
+  CHECK(read_back(hl::encode_health_request(13)).type == 0x0A);
+}
+
 TEST_CASE("messages: a status round-trips with its reason, as status and as telemetry") {
   hl::Status s;
   s.state = hl::BoardState::unreachable;

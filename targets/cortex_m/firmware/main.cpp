@@ -43,18 +43,47 @@ FirmwareStorage storage;
 firmware::GridMapStore<kFirmwareMapSide> map_store;
 pioneer::Frame robot_stop;  ///< the Pioneer STOP the board writes as its last words
 
+/// The host link's health reply: the controller's cycle times, the image's RAM, the resets.
+class FirmwareHealth final : public firmware::BoardHealth {
+ public:
+  FirmwareHealth(const firmware::NavigatorControl& control, const mcu::cortex_m::BootRecord& boot) noexcept
+      : control_(control), boot_(boot) {}
+  host_link::Health health() const noexcept override {
+    const firmware::CycleTimes& t = control_.cycle_times();
+    const RamFigures ram = ram_figures();
+    host_link::Health h;
+    h.cycles = t.count();
+    h.cycle_p50_us = t.quantile_upper_us(0.50);
+    h.cycle_p99_us = t.quantile_upper_us(0.99);
+    h.cycle_max_us = t.max_us();
+    h.plan_max_us = static_cast<std::uint32_t>(control_.max_plan_us());
+    h.ram_bytes = ram.total_bytes;
+    h.stack_bytes = ram.stack_bytes;
+    h.stack_used_bytes = ram.stack_used_bytes;
+    h.boots = boot_.boots;
+    h.last_fault = static_cast<std::uint8_t>(boot_.previous_fault.kind);
+    return h;
+  }
+
+ private:
+  const firmware::NavigatorControl& control_;
+  mcu::cortex_m::BootRecord boot_;
+};
+
 /// The objects that refer to the board's devices, built once the board has started.
 struct Firmware {
   pioneer::TickedPioneerBase robot;
   nav::Navigator navigator;
   firmware::NavigatorControl control;
+  FirmwareHealth health;
   firmware::HostLinkService host_link;
 
-  explicit Firmware(Board& b) noexcept
+  Firmware(Board& b, const mcu::cortex_m::BootRecord& boot) noexcept
       : robot(b.robot_uart(), b.clock()),
         navigator(robot, storage, b.clock()),
         control(navigator, robot, nav::Profile{}),
-        host_link(b.host_uart(), map_store, control, kFirmwareVersion) {}
+        health(control, boot),
+        host_link(b.host_uart(), map_store, control, kFirmwareVersion, &health) {}
 };
 std::optional<Firmware> firmware_objects;
 
@@ -71,12 +100,12 @@ core::Pose2 room_start() noexcept {
 }  // namespace
 
 int fastnav_main() noexcept {
-  (void)mcu::cortex_m::begin_boot();
+  const mcu::cortex_m::BootRecord boot = mcu::cortex_m::begin_boot();
   Board& b = board();
   if (b.start(kRobotBaud, kHostBaud) != BoardStart::ok) mcu::cortex_m::system_reset();
   robot_stop = pioneer::encode_command(pioneer::Command::stop);
   b.set_robot_last_words(std::span<const std::uint8_t>(robot_stop.bytes.data(), robot_stop.size));
-  Firmware& fw = firmware_objects.emplace(b);
+  Firmware& fw = firmware_objects.emplace(b, boot);
   (void)fw.host_link.load_map(view_of(kKnownRoom), room_frame(), room_start());
   // From here a loop that stops turning for kWatchdogTimeoutUs resets the board, and the
   // watchdog's warning first writes the STOP.

@@ -91,6 +91,17 @@ class Process:
         return "\n".join(f"  {self.name}: {line}" for line in self.lines[-n:]) or f"  {self.name}: (no output)"
 
 
+def qemu_command(args: argparse.Namespace, robot_port: int, host_port: int) -> list[str]:
+    """The contract's command line: UART0 the robot (a client of the simulator), UART1 the host link
+    (a server); with --icount, QEMU's virtual clock counts instructions (1 ns each), so the board's
+    own clock times its control cycles in instructions."""
+    command = [args.qemu, "-M", "mps2-an386", "-nographic", "-monitor", "none",
+               "-serial", f"tcp:127.0.0.1:{robot_port}", "-serial", f"tcp:127.0.0.1:{host_port},server,nowait"]
+    if args.icount:
+        command += ["-icount", "shift=0,align=off,sleep=on"]
+    return command + ["-kernel", args.image]
+
+
 def mcu_status(fastnav: str, port: int) -> dict | None:
     """One `fastnav mcu status --json`, or None when the host link did not answer."""
     try:
@@ -128,9 +139,7 @@ def paper_room(args: argparse.Namespace, deadline: float) -> None:
     qemu = None
     try:
         sim.wait_for_line("listening on tcp", min(deadline, time.monotonic() + 10))
-        qemu = Process("qemu", [args.qemu, "-M", "mps2-an386", "-nographic", "-monitor", "none",
-                                "-serial", f"tcp:127.0.0.1:{robot_port}",
-                                "-serial", f"tcp:127.0.0.1:{host_port},server,nowait", "-kernel", args.image])
+        qemu = Process("qemu", qemu_command(args, robot_port, host_port))
         last: dict | None = None
         answered = False
         started = time.monotonic()
@@ -154,6 +163,18 @@ def paper_room(args: argparse.Namespace, deadline: float) -> None:
                 raise Failure("UART1 (the host link) never answered `fastnav mcu status`")
             raise Failure(f"time-out: the controller was still in state '{last['state']}' (states seen: "
                           f"{' -> '.join(states)}); {uart0_state(sim)}; last status {json.dumps(last)}")
+        health = run([args.fastnav, "mcu", "health", "--link", f"tcp:127.0.0.1:{host_port}", "--json"])
+        if health.returncode != 0:
+            raise Failure(f"UART1 (the host link): `fastnav mcu health` failed: {health.stderr.strip()}")
+        figures = json.loads(health.stdout)
+        print(f"run_firmware_test: board health {json.dumps(figures)}")
+        if args.health_json:
+            with open(args.health_json, "w") as out:
+                json.dump({"health": figures, "status": last}, out)
+        if figures["cycles"] != last["cycles"]:
+            raise Failure(f"the board measured {figures['cycles']} cycles but ran {last['cycles']}")
+        if not 0 < figures["stack_used_bytes"] < figures["stack_bytes"]:
+            raise Failure(f"stack use {figures['stack_used_bytes']} of {figures['stack_bytes']} bytes")
         sim.stop()
         truth = truth_of(sim)
         error = math.hypot(truth["true_x_m"] - GOAL_D[0], truth["true_y_m"] - GOAL_D[1])
@@ -209,9 +230,7 @@ def room(args: argparse.Namespace, seed: int, workdir: str, deadline: float) -> 
     state = "not started"
     try:
         sim.wait_for_line("listening on tcp", min(deadline, time.monotonic() + 10))
-        qemu = Process(f"qemu {seed}", [args.qemu, "-M", "mps2-an386", "-nographic", "-monitor", "none",
-                                        "-serial", f"tcp:127.0.0.1:{robot_port}",
-                                        "-serial", f"tcp:127.0.0.1:{host_port},server,nowait", "-kernel", args.image])
+        qemu = Process(f"qemu {seed}", qemu_command(args, robot_port, host_port))
         wait_for_port(host_port, qemu, deadline)
         start = f"{scenario['start_x_m']:.4f},{scenario['start_y_m']:.4f},{scenario['start_heading_deg']:.3f}"
         up = run([args.fastnav, "mcu", "upload", "--link", link, "--map", os.path.join(workdir, f"room-{seed}.yaml"),
@@ -294,6 +313,9 @@ def main() -> int:
     parser.add_argument("--fastnav", required=True)
     parser.add_argument("--timeout", type=float, default=240.0)
     parser.add_argument("--obstacles", type=int, default=2)
+    parser.add_argument("--icount", action="store_true",
+                        help="run QEMU with -icount shift=0: the board's clock counts instructions (scripts/firmware-bench)")
+    parser.add_argument("--health-json", default="", help="paper-room: write the board's health and status here")
     parser.add_argument("--seeds", default="", help="rooms: the random scenarios' seeds, comma-separated")
     parser.add_argument("--parallel", type=int, default=3, help="rooms: how many run at once")
     parser.add_argument("test", choices=["paper-room", "rooms"])

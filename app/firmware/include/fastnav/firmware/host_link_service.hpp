@@ -7,6 +7,7 @@
 
 #include "fastnav/core/geometry.hpp"
 #include "fastnav/firmware/board_control.hpp"
+#include "fastnav/firmware/board_health.hpp"
 #include "fastnav/firmware/map_store.hpp"
 #include "fastnav/hal/byte_stream.hpp"
 #include "fastnav/hal/time.hpp"
@@ -37,8 +38,10 @@ class HostLinkService {
   /// after a lost ack must not meet `busy` from the run it started).
   static constexpr hal::Micros kRetryWindowUs = 2 * hal::kMicrosPerSecond;
 
-  /// `firmware_version` goes in the hello reply. The references must outlive the service.
-  HostLinkService(hal::ByteStream& link, MapStore& map, BoardControl& control, std::uint16_t firmware_version) noexcept;
+  /// `firmware_version` goes in the hello reply; `health` answers health_request (null: the
+  /// request is refused as unknown_type). The references must outlive the service.
+  HostLinkService(hal::ByteStream& link, MapStore& map, BoardControl& control, std::uint16_t firmware_version,
+                  const BoardHealth* health = nullptr) noexcept;
 
   /// Loads a map the image carries (its compiled-in default) as if uploaded, with a start.
   /// False if it does not fit the store. O(cells).
@@ -79,6 +82,7 @@ class HostLinkService {
   MapStore& map_;
   BoardControl& control_;
   std::uint16_t firmware_version_;
+  const BoardHealth* health_;
   host_link::FrameReader reader_;
   // The upload in progress, and the map it gives.
   bool uploading_ = false;

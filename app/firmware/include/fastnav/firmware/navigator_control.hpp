@@ -7,6 +7,7 @@
 #include "fastnav/core/geometry.hpp"
 #include "fastnav/core/grid.hpp"
 #include "fastnav/firmware/board_control.hpp"
+#include "fastnav/firmware/cycle_times.hpp"
 #include "fastnav/hal/robot_base.hpp"
 #include "fastnav/host_link/messages.hpp"
 #include "fastnav/navigator/navigator.hpp"
@@ -38,6 +39,10 @@ class NavigatorControl final : public BoardControl {
   /// at most ~2 SIP periods); false, doing nothing, when no run goes. A terminal state ends
   /// the run. Allocates nothing.
   bool step() noexcept;
+  /// Every control cycle's compute time since construction (every run), and the longest plan
+  /// call of the last run. O(1).
+  const CycleTimes& cycle_times() const noexcept { return cycle_times_; }
+  hal::Micros max_plan_us() const noexcept { return navigator_.report().max_plan_us; }
 
  private:
   nav::Navigator& navigator_;
@@ -47,6 +52,8 @@ class NavigatorControl final : public BoardControl {
   core::Vec2 goal_ = core::Vec2::Zero();
   bool running_ = false;
   bool stopped_ = false;  ///< the last run was stopped by the host
+  std::uint32_t cycles_seen_ = 0;  ///< of this run, in cycle_times_
+  CycleTimes cycle_times_;
 };
 
 }  // namespace fastnav::firmware

@@ -15,6 +15,7 @@
 //   stop           (empty)                ack
 //   status_request (empty)                status
 //   subscribe      period in ms (0: off)  ack, then `telemetry` (a Status) at that period
+//   health_request (empty)                health (the control cycle's times, RAM, boots)
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -36,10 +37,12 @@ enum class MessageType : std::uint8_t {
   stop = 0x07,
   status_request = 0x08,
   subscribe = 0x09,
+  health_request = 0x0A,
   ack = 0x80,
   hello_reply = 0x81,
   status = 0x88,
   telemetry = 0x89,
+  health = 0x8A,
   error = 0x8F,
 };
 /// "hello", "map_begin", ...; "unknown" for a value that is not a type. O(1).
@@ -118,6 +121,21 @@ struct Status {
   void set_reason(std::string_view text) noexcept;
 };
 
+/// How the board runs: its control cycle's compute time (sense, costmap, plan, follow, monitor)
+/// over every cycle since boot, its memory and its resets. The `health` reply.
+struct Health {
+  std::uint32_t cycles = 0;          ///< control cycles measured since boot (every run)
+  std::uint32_t cycle_p50_us = 0;    ///< upper bounds of the quantiles (a bin's upper edge)
+  std::uint32_t cycle_p99_us = 0;
+  std::uint32_t cycle_max_us = 0;    ///< exact
+  std::uint32_t plan_max_us = 0;     ///< the longest plan call of the last run
+  std::uint32_t ram_bytes = 0;       ///< data + bss + stack as linked (0: not a board)
+  std::uint32_t stack_bytes = 0;     ///< reserved for the stack
+  std::uint32_t stack_used_bytes = 0;///< its high-water mark since boot
+  std::uint32_t boots = 0;           ///< since power-on (a watchdog or fault reset counts)
+  std::uint8_t last_fault = 0;       ///< what reset the board last (hal/mcu FaultKind; 0: none)
+};
+
 struct ErrorReply {
   MessageType request = MessageType::hello;  ///< the type refused (its raw value, even if unknown)
   ErrorCode code = ErrorCode::malformed;
@@ -137,6 +155,8 @@ Frame encode_status_request(std::uint8_t seq) noexcept;
 Frame encode_subscribe(std::uint8_t seq, std::uint16_t period_ms) noexcept;
 Frame encode_ack(std::uint8_t seq, MessageType request) noexcept;
 Frame encode_error(std::uint8_t seq, const ErrorReply& m) noexcept;
+Frame encode_health_request(std::uint8_t seq) noexcept;
+Frame encode_health(std::uint8_t seq, const Health& m) noexcept;
 /// `telemetry` true: the unsolicited telemetry type, else the status reply.
 Frame encode_status(std::uint8_t seq, const Status& m, bool telemetry = false) noexcept;
 
@@ -152,5 +172,6 @@ std::optional<std::uint16_t> decode_subscribe(std::span<const std::uint8_t> p) n
 std::optional<MessageType> decode_ack(std::span<const std::uint8_t> p) noexcept;
 std::optional<ErrorReply> decode_error(std::span<const std::uint8_t> p) noexcept;
 std::optional<Status> decode_status(std::span<const std::uint8_t> p) noexcept;
+std::optional<Health> decode_health(std::span<const std::uint8_t> p) noexcept;
 
 }  // namespace fastnav::host_link
