@@ -10,7 +10,9 @@ paper-room  the simulator serves the paper's room with O1 and O2 (the firmware's
             client, UART1 a TCP server the host side (`fastnav mcu status --json`) polls. No
             host command is sent: the image drives its compiled-in default run, R to D. Passes
             when the board reports `arrived` and the simulator's ground truth (its JSON line
-            on SIGTERM) is within 0.25 m of D with no collision.
+            on SIGTERM) is within 0.25 m of D with no collision. With --host-link can the host
+            side reaches UART1 only through `fastnav bridge` (ISO-TP over udpcan:, CAN's UDP
+            stand-in).
 
 rooms       for each seed, `fastnav scenario random --seed N` writes the room's known map; the
             simulator serves its ground truth (unknown boxes included) with the robot at its
@@ -102,10 +104,12 @@ def qemu_command(args: argparse.Namespace, robot_port: int, host_port: int) -> l
     return command + ["-kernel", args.image]
 
 
-def mcu_status(fastnav: str, port: int) -> dict | None:
-    """One `fastnav mcu status --json`, or None when the host link did not answer."""
+def mcu_status(fastnav: str, link: str | int) -> dict | None:
+    """One `fastnav mcu status --json` (a port: QEMU's UART1 on TCP), or None when the host link did not answer."""
+    if isinstance(link, int):
+        link = f"tcp:127.0.0.1:{link}"
     try:
-        r = subprocess.run([fastnav, "mcu", "status", "--link", f"tcp:127.0.0.1:{port}", "--json",
+        r = subprocess.run([fastnav, "mcu", "status", "--link", link, "--json",
                             "--connect-timeout", "2"], capture_output=True, text=True, timeout=20)
     except subprocess.TimeoutExpired:
         return None
@@ -137,9 +141,19 @@ def paper_room(args: argparse.Namespace, deadline: float) -> None:
     sim = Process("robot-sim", [args.robot_sim, "--tcp", f"127.0.0.1:{robot_port}", "--scenario", "paper-room",
                                 "--obstacles", str(args.obstacles)])
     qemu = None
+    bridge = None
     try:
         sim.wait_for_line("listening on tcp", min(deadline, time.monotonic() + 10))
         qemu = Process("qemu", qemu_command(args, robot_port, host_port))
+        link = f"tcp:127.0.0.1:{host_port}"
+        if args.host_link == "can":
+            # fastnav bridge between QEMU's UART1 and ISO-TP over the UDP stand-in for CAN:
+            # the host then reaches the board only through the bridge.
+            local, peer = free_port(), free_port()
+            bridge = Process("bridge", [args.fastnav, "bridge", "--a", link, "--b",
+                                        f"udpcan:{local}:{peer}:0x601:0x600"])
+            bridge.wait_for_line("relaying", min(deadline, time.monotonic() + 15))
+            link = f"udpcan:{peer}:{local}"
         last: dict | None = None
         answered = False
         started = time.monotonic()
@@ -147,7 +161,7 @@ def paper_room(args: argparse.Namespace, deadline: float) -> None:
         while time.monotonic() < deadline:
             if qemu.process.poll() is not None:
                 raise Failure(f"qemu exited {qemu.process.returncode} during the run")
-            status = mcu_status(args.fastnav, host_port)
+            status = mcu_status(args.fastnav, link)
             if status is not None:
                 answered = True
                 last = status
@@ -163,7 +177,7 @@ def paper_room(args: argparse.Namespace, deadline: float) -> None:
                 raise Failure("UART1 (the host link) never answered `fastnav mcu status`")
             raise Failure(f"time-out: the controller was still in state '{last['state']}' (states seen: "
                           f"{' -> '.join(states)}); {uart0_state(sim)}; last status {json.dumps(last)}")
-        health = run([args.fastnav, "mcu", "health", "--link", f"tcp:127.0.0.1:{host_port}", "--json"])
+        health = run([args.fastnav, "mcu", "health", "--link", link, "--json"])
         if health.returncode != 0:
             raise Failure(f"UART1 (the host link): `fastnav mcu health` failed: {health.stderr.strip()}")
         figures = json.loads(health.stdout)
@@ -191,8 +205,12 @@ def paper_room(args: argparse.Namespace, deadline: float) -> None:
         print(sim.tail())
         if qemu is not None:
             print(qemu.tail())
+        if bridge is not None:
+            print(bridge.tail())
         raise
     finally:
+        if bridge is not None:
+            bridge.stop()
         if qemu is not None:
             qemu.stop(signal.SIGKILL)
         sim.stop()
@@ -315,6 +333,8 @@ def main() -> int:
     parser.add_argument("--obstacles", type=int, default=2)
     parser.add_argument("--icount", action="store_true",
                         help="run QEMU with -icount shift=0: the board's clock counts instructions (scripts/firmware-bench)")
+    parser.add_argument("--host-link", choices=["tcp", "can"], default="tcp",
+                        help="paper-room: reach UART1 straight over TCP, or through `fastnav bridge` over udpcan: (CAN)")
     parser.add_argument("--health-json", default="", help="paper-room: write the board's health and status here")
     parser.add_argument("--seeds", default="", help="rooms: the random scenarios' seeds, comma-separated")
     parser.add_argument("--parallel", type=int, default=3, help="rooms: how many run at once")
