@@ -92,34 +92,34 @@ hal::Result<bool> McuClient::command(hl::MessageType request, Encode&& encode) {
   return hal::Result<bool>::success(true);
 }
 
+template <class T, class Encode, class Decode>
+hal::Result<T> McuClient::query(hl::MessageType request, hl::MessageType answer, Encode&& encode, Decode&& decode,
+                                const char* what) {
+  hal::Result<Reply> reply = transact(request, std::forward<Encode>(encode));
+  if (!reply) return hal::Result<T>::failure(reply.error, reply.kind);
+  const std::optional<T> m = reply.value->type == static_cast<std::uint8_t>(answer) ? decode(reply.value->payload) : std::nullopt;
+  if (!m) {
+    return hal::Result<T>::failure(std::string("the board's answer to ") + hl::to_string(request) + " is not " + what);
+  }
+  return hal::Result<T>::success(*m);
+}
+
 hal::Result<hl::HelloReply> McuClient::hello() {
-  hal::Result<Reply> reply = transact(hl::MessageType::hello, [](std::uint8_t s) { return hl::encode_hello(s); });
-  if (!reply) return hal::Result<hl::HelloReply>::failure(reply.error, reply.kind);
-  const auto m = reply.value->type == static_cast<std::uint8_t>(hl::MessageType::hello_reply)
-                     ? hl::decode_hello_reply(reply.value->payload)
-                     : std::nullopt;
-  if (!m) return hal::Result<hl::HelloReply>::failure("the board's answer to hello is not a hello reply");
-  return hal::Result<hl::HelloReply>::success(*m);
+  return query<hl::HelloReply>(
+      hl::MessageType::hello, hl::MessageType::hello_reply, [](std::uint8_t s) { return hl::encode_hello(s); },
+      [](std::span<const std::uint8_t> p) { return hl::decode_hello_reply(p); }, "a hello reply");
 }
 
 hal::Result<hl::Status> McuClient::status() {
-  hal::Result<Reply> reply =
-      transact(hl::MessageType::status_request, [](std::uint8_t s) { return hl::encode_status_request(s); });
-  if (!reply) return hal::Result<hl::Status>::failure(reply.error, reply.kind);
-  const auto m = reply.value->type == static_cast<std::uint8_t>(hl::MessageType::status) ? hl::decode_status(reply.value->payload)
-                                                                                         : std::nullopt;
-  if (!m) return hal::Result<hl::Status>::failure("the board's answer to status_request is not a status");
-  return hal::Result<hl::Status>::success(*m);
+  return query<hl::Status>(
+      hl::MessageType::status_request, hl::MessageType::status, [](std::uint8_t s) { return hl::encode_status_request(s); },
+      [](std::span<const std::uint8_t> p) { return hl::decode_status(p); }, "a status");
 }
 
 hal::Result<hl::Health> McuClient::health() {
-  hal::Result<Reply> reply =
-      transact(hl::MessageType::health_request, [](std::uint8_t s) { return hl::encode_health_request(s); });
-  if (!reply) return hal::Result<hl::Health>::failure(reply.error, reply.kind);
-  const auto m = reply.value->type == static_cast<std::uint8_t>(hl::MessageType::health) ? hl::decode_health(reply.value->payload)
-                                                                                         : std::nullopt;
-  if (!m) return hal::Result<hl::Health>::failure("the board's answer to health_request is not a health reply");
-  return hal::Result<hl::Health>::success(*m);
+  return query<hl::Health>(
+      hl::MessageType::health_request, hl::MessageType::health, [](std::uint8_t s) { return hl::encode_health_request(s); },
+      [](std::span<const std::uint8_t> p) { return hl::decode_health(p); }, "a health reply");
 }
 
 hal::Result<std::size_t> McuClient::upload(const core::GridView& map, const core::GridFrame& frame) {

@@ -49,6 +49,10 @@ class McuClient {
   /// or every attempt timed out.
   template <class Encode>
   hal::Result<Reply> transact(host_link::MessageType request, Encode&& encode);
+  /// A request answered with a message of type `answer`, decoded; `what` names it in the error.
+  template <class T, class Encode, class Decode>
+  hal::Result<T> query(host_link::MessageType request, host_link::MessageType answer, Encode&& encode, Decode&& decode,
+                       const char* what);
   /// An acknowledged request: true, or the board's refusal.
   template <class Encode>
   hal::Result<bool> command(host_link::MessageType request, Encode&& encode);
