@@ -18,6 +18,9 @@ add_subdirectory(${PROJECT_SOURCE_DIR}/app/navigator ${CMAKE_BINARY_DIR}/app/nav
 add_subdirectory(${PROJECT_SOURCE_DIR}/app/firmware ${CMAKE_BINARY_DIR}/app/firmware)
 
 set(_bare_metal_compile -fno-exceptions -fno-rtti -fno-threadsafe-statics -ffunction-sections -fdata-sections)
+# newlib's libm and libgcc as the core's own dependencies, so every link line puts them after
+# each module that needs them (the core's maths, the controller's atan2f).
+target_link_libraries(fastnav_core INTERFACE m gcc)
 # The modules' objects, section by section, so the linker drops what an image does not call.
 foreach(_module fastnav_core fastnav_pioneer_protocol fastnav_pioneer_threadless fastnav_host_link fastnav_navigator
                 fastnav_firmware)
@@ -25,7 +28,6 @@ foreach(_module fastnav_core fastnav_pioneer_protocol fastnav_pioneer_threadless
 endforeach()
 
 set(_linker_script ${CMAKE_CURRENT_SOURCE_DIR}/mps2_an386.ld)
-set(_bare_metal_link -nostdlib -L ${CMAKE_CURRENT_SOURCE_DIR} -T ${_linker_script} LINKER:--gc-sections)
 
 # The startup, semihosting and the few C runtime functions the compiler's code calls.
 add_library(fastnav_cortex_m_runtime OBJECT startup.cpp semihosting.cpp runtime.cpp)
@@ -34,18 +36,24 @@ target_compile_options(fastnav_cortex_m_runtime PRIVATE ${_bare_metal_compile})
 target_link_libraries(fastnav_cortex_m_runtime PUBLIC fastnav::mcu PRIVATE fastnav_warnings)
 set_source_files_properties(runtime.cpp PROPERTIES COMPILE_OPTIONS "-ffreestanding;-fno-tree-loop-distribute-patterns")
 
-# fastnav_cortex_m_image(NAME SOURCES...): an image linked like the real one.
+# fastnav_cortex_m_image(NAME [SCRIPT LD] [EXCLUDE_FROM_ALL] SOURCES...): an image linked like
+# the real ones: by LD (default mps2_an386.ld, the scenario image's 64 KiB budget), no C library.
 function(fastnav_cortex_m_image name)
-  add_executable(${name} ${ARGN})
-  set_target_properties(${name} PROPERTIES SUFFIX .elf LINK_DEPENDS "${_linker_script};${CMAKE_CURRENT_SOURCE_DIR}/mps2_an386_sections.ld")
+  cmake_parse_arguments(PARSE_ARGV 1 I "" "SCRIPT" "")
+  if(NOT I_SCRIPT)
+    set(I_SCRIPT ${_linker_script})
+  endif()
+  add_executable(${name} ${I_UNPARSED_ARGUMENTS})
+  set_target_properties(${name} PROPERTIES SUFFIX .elf LINK_DEPENDS "${I_SCRIPT};${CMAKE_CURRENT_SOURCE_DIR}/mps2_an386_sections.ld")
   target_compile_options(${name} PRIVATE ${_bare_metal_compile})
-  target_link_options(${name} PRIVATE ${_bare_metal_link} LINKER:-Map=$<TARGET_FILE_DIR:${name}>/${name}.map)
-  # The startup's objects go in whole (the vector table); libm and libgcc come last.
-  target_link_libraries(${name} PRIVATE
-    fastnav_cortex_m_runtime fastnav_cortex_m_scenario fastnav::mcu fastnav::core fastnav_warnings m gcc)
+  target_link_options(${name} PRIVATE -nostdlib -L ${CMAKE_CURRENT_SOURCE_DIR} -T ${I_SCRIPT} LINKER:--gc-sections
+    LINKER:-Map=$<TARGET_FILE_DIR:${name}>/${name}.map)
+  # The startup's objects go in whole (the vector table); libm and libgcc follow the core (below).
+  target_link_libraries(${name} PRIVATE fastnav_cortex_m_runtime fastnav::mcu fastnav::core fastnav_warnings)
 endfunction()
 
 fastnav_cortex_m_image(fastnav-cortex-m main.cpp)
+target_link_libraries(fastnav-cortex-m PRIVATE fastnav_cortex_m_scenario)
 
 # The board (board/): mps2-an386 from hal/mcu's backends, with its interrupt vectors.
 add_library(fastnav_cortex_m_board OBJECT board/board.cpp)
@@ -58,15 +66,10 @@ find_program(FASTNAV_ARM_SIZE arm-none-eabi-size REQUIRED)
 # fastnav-firmware.elf (firmware/): the controller on the board, driving the robot on UART0 and
 # commanded over the host link on UART1. Its own linker script holds its RAM budget.
 set(_firmware_script ${CMAKE_CURRENT_SOURCE_DIR}/firmware/firmware.ld)
-add_executable(fastnav-firmware firmware/main.cpp)
-set_target_properties(fastnav-firmware PROPERTIES SUFFIX .elf LINK_DEPENDS "${_firmware_script};${CMAKE_CURRENT_SOURCE_DIR}/mps2_an386_sections.ld")
+fastnav_cortex_m_image(fastnav-firmware SCRIPT ${_firmware_script} firmware/main.cpp)
 target_include_directories(fastnav-firmware PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/firmware ${CMAKE_CURRENT_SOURCE_DIR}/scenario)
-target_compile_options(fastnav-firmware PRIVATE ${_bare_metal_compile})
-target_link_options(fastnav-firmware PRIVATE -nostdlib -L ${CMAKE_CURRENT_SOURCE_DIR} -T ${_firmware_script}
-  LINKER:--gc-sections LINKER:-Map=$<TARGET_FILE_DIR:fastnav-firmware>/fastnav-firmware.map)
-target_link_libraries(fastnav-firmware PRIVATE
-  fastnav_cortex_m_board fastnav_cortex_m_runtime fastnav::firmware fastnav::navigator fastnav::pioneer_threadless
-  fastnav::pioneer_protocol fastnav::host_link fastnav::mcu fastnav::core fastnav_warnings m gcc)
+target_link_libraries(fastnav-firmware PRIVATE fastnav_cortex_m_board fastnav::firmware fastnav::navigator
+  fastnav::pioneer_threadless fastnav::pioneer_protocol fastnav::host_link)
 add_custom_command(TARGET fastnav-firmware POST_BUILD
   COMMAND ${FASTNAV_ARM_SIZE} $<TARGET_FILE:fastnav-firmware>
   COMMENT "fastnav-firmware: flash = text + data, RAM = data + bss (bss includes the stack)")
@@ -149,6 +152,14 @@ endif()
 fastnav_cortex_m_image(cortex_m_probe_malloc EXCLUDE_FROM_ALL probes/calls_malloc.cpp)
 fastnav_cortex_m_image(cortex_m_probe_new EXCLUDE_FROM_ALL probes/calls_new.cpp)
 fastnav_cortex_m_image(cortex_m_probe_ram EXCLUDE_FROM_ALL probes/over_budget.cpp)
+# The firmware's budget is its linker script's: one byte over it does not link.
+fastnav_cortex_m_image(cortex_m_probe_firmware_ram SCRIPT ${_firmware_script} EXCLUDE_FROM_ALL probes/firmware_over_budget.cpp)
+target_include_directories(cortex_m_probe_firmware_ram PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/firmware ${CMAKE_CURRENT_SOURCE_DIR}/scenario)
+target_link_libraries(cortex_m_probe_firmware_ram PRIVATE fastnav::navigator)
+add_test(NAME "cortex_m: an image one byte over the firmware's RAM budget does not link"
+  COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target cortex_m_probe_firmware_ram)
+set_tests_properties("cortex_m: an image one byte over the firmware's RAM budget does not link" PROPERTIES
+  PASS_REGULAR_EXPRESSION "region `RAM' overflowed" RUN_SERIAL TRUE TIMEOUT 300)
 add_test(NAME "cortex_m: an image that calls malloc does not link"
   COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target cortex_m_probe_malloc)
 set_tests_properties("cortex_m: an image that calls malloc does not link" PROPERTIES
