@@ -123,16 +123,17 @@ if(FASTNAV_QEMU_SYSTEM_ARM)
       --fastnav ${FASTNAV_HOST_TOOL})
     set(_name "cortex_m firmware: with no host command it drives fastnav-robot-sim from R to D in the paper room, O1 and O2 unknown to it, within 0.25 m in truth and without a collision")
     add_test(NAME ${_name} COMMAND ${_firmware_run} --timeout 240 paper-room --obstacles 2)
-    set_tests_properties(${_name} PROPERTIES TIMEOUT 300)
+    set_tests_properties(${_name} PROPERTIES TIMEOUT 300 LABELS firmware)
     set(_name "cortex_m firmware: commanded through fastnav bridge over CAN (udpcan:), it drives the paper room with O1 unknown from R to D, within 0.25 m in truth and without a collision")
     add_test(NAME ${_name} COMMAND ${_firmware_run} --timeout 240 --host-link can paper-room --obstacles 1)
-    set_tests_properties(${_name} PROPERTIES TIMEOUT 300)
+    set_tests_properties(${_name} PROPERTIES TIMEOUT 300 LABELS firmware)
     # The random rooms whose maps fit the image's 80 x 80 cells, among seeds 1..130 (the others
-    # are larger: 6-12 m rooms and offices); seeds 35, 55, 95 and 115 wall their goal off.
+    # are larger: 6-12 m rooms and offices); seeds 35, 55, 95 and 115 wall their goal off. Six
+    # at a time: each board mostly sleeps between its robot's SIPs (12 rooms took 33 s of CPU).
     set(_name "cortex_m firmware: 12 random rooms uploaded over the host link, each verdict right (8 arrived within 0.25 m in truth, 4 unreachable), no collision")
     add_test(NAME ${_name} COMMAND ${_firmware_run} --timeout 420 rooms --parallel 6
       --seeds 9,29,35,51,55,83,95,111,115,117,119,129)
-    set_tests_properties(${_name} PROPERTIES TIMEOUT 480)
+    set_tests_properties(${_name} PROPERTIES TIMEOUT 480 LABELS firmware)
   else()
     message(STATUS "the firmware's end-to-end tests need -DFASTNAV_ROBOT_SIM=... and -DFASTNAV_HOST_TOOL=... (scripts/cross-test passes them)")
   endif()

@@ -42,6 +42,9 @@ import time
 GOAL_D = (5.0, 7.0)
 ARRIVAL_TOLERANCE_M = 0.25
 TERMINAL = {"arrived", "unreachable", "fault"}
+# The host side's patience: QEMU delivers a UART's bytes one by one from its event loop, so on a
+# loaded machine (many boards at once in CI) a reply can take longer than the tool's 0.5 s.
+PATIENT = ["--reply-timeout", "2", "--attempts", "5"]
 
 
 class Failure(Exception):
@@ -109,8 +112,8 @@ def mcu_status(fastnav: str, link: str | int) -> dict | None:
     if isinstance(link, int):
         link = f"tcp:127.0.0.1:{link}"
     try:
-        r = subprocess.run([fastnav, "mcu", "status", "--link", link, "--json",
-                            "--connect-timeout", "2"], capture_output=True, text=True, timeout=20)
+        r = subprocess.run([fastnav, "mcu", "status", "--link", link, "--json", "--connect-timeout", "2",
+                            *PATIENT], capture_output=True, text=True, timeout=30)
     except subprocess.TimeoutExpired:
         return None
     if r.returncode != 0:
@@ -177,7 +180,7 @@ def paper_room(args: argparse.Namespace, deadline: float) -> None:
                 raise Failure("UART1 (the host link) never answered `fastnav mcu status`")
             raise Failure(f"time-out: the controller was still in state '{last['state']}' (states seen: "
                           f"{' -> '.join(states)}); {uart0_state(sim)}; last status {json.dumps(last)}")
-        health = run([args.fastnav, "mcu", "health", "--link", link, "--json"])
+        health = run([args.fastnav, "mcu", "health", "--link", link, "--json", *PATIENT], timeout=60)
         if health.returncode != 0:
             raise Failure(f"UART1 (the host link): `fastnav mcu health` failed: {health.stderr.strip()}")
         figures = json.loads(health.stdout)
@@ -252,12 +255,12 @@ def room(args: argparse.Namespace, seed: int, workdir: str, deadline: float) -> 
         wait_for_port(host_port, qemu, deadline)
         start = f"{scenario['start_x_m']:.4f},{scenario['start_y_m']:.4f},{scenario['start_heading_deg']:.3f}"
         up = run([args.fastnav, "mcu", "upload", "--link", link, "--map", os.path.join(workdir, f"room-{seed}.yaml"),
-                  "--start", start, "--connect-timeout", "5"], timeout=60)
+                  "--start", start, "--connect-timeout", "5", *PATIENT], timeout=300)
         if up.returncode != 0:
             raise Failure(f"seed {seed}: UART1 (the host link): the upload failed: {up.stderr.strip()}")
         goal = f"{scenario['goal_x_m']:.4f},{scenario['goal_y_m']:.4f}"
         while True:
-            g = run([args.fastnav, "mcu", "goal", "--link", link, "--goal", goal])
+            g = run([args.fastnav, "mcu", "goal", "--link", link, "--goal", goal, *PATIENT], timeout=60)
             if g.returncode == 0:
                 break
             if "no_robot" not in g.stderr:
