@@ -4,7 +4,7 @@
 
 namespace fastnav::core {
 
-CostmapStatus CompactCostmapBase::reset(const GridView& known, const GridFrame& frame, const CostmapParams& p) noexcept {
+CostmapStatus CompactCostmapBase::reset_costs(const GridView& known, const GridFrame& frame, const CostmapParams& p) noexcept {
   // The same checks, in the same order, as CostmapBase::reset.
   if (known.cells == nullptr || known.width <= 0 || known.height <= 0) return CostmapStatus::empty;
   if (known.width > max_width_ || known.height > max_height_) return CostmapStatus::too_large;
@@ -66,7 +66,7 @@ void CompactCostmapBase::refresh(CellXY c, CellSpan* changes) noexcept {
   if (changes != nullptr) changes->push(c);
 }
 
-std::uint32_t CompactCostmapBase::update(const OccupancyGridBase& occupancy, const CellSpan& occupancy_changes,
+std::uint32_t CompactCostmapBase::update_costs(const OccupancyGridBase& occupancy, const CellSpan& occupancy_changes,
                                          CellSpan& cost_changes) noexcept {
   if (occupancy.width() != width_ || occupancy.height() != height_) return 0;
   std::uint32_t flips = 0;

@@ -4,7 +4,7 @@
 
 namespace fastnav::core {
 
-CostmapStatus CostmapBase::reset(const GridView& known, const GridFrame& frame, const CostmapParams& p) noexcept {
+CostmapStatus CostmapBase::reset_costs(const GridView& known, const GridFrame& frame, const CostmapParams& p) noexcept {
   if (known.cells == nullptr || known.width <= 0 || known.height <= 0) return CostmapStatus::empty;
   if (known.width > s_.max_width || known.height > s_.max_height) return CostmapStatus::too_large;
   const float res = frame.resolution_m;
@@ -75,7 +75,7 @@ void CostmapBase::spread(CellXY c, int sign, CellSpan* changes) noexcept {
   }
 }
 
-std::uint32_t CostmapBase::update(const OccupancyGridBase& occupancy, const CellSpan& occupancy_changes,
+std::uint32_t CostmapBase::update_costs(const OccupancyGridBase& occupancy, const CellSpan& occupancy_changes,
                                   CellSpan& cost_changes) noexcept {
   if (occupancy.width() != width_ || occupancy.height() != height_) return 0;
   std::uint32_t flips = 0;

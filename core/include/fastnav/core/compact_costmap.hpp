@@ -23,7 +23,8 @@
 namespace fastnav::core {
 
 /// The algorithm over storage a CompactCostmap<W, H> owns. Not templated on the capacity.
-class CompactCostmapBase {
+/// Serves wherever a CostmapInterface& is taken (the navigator's storage).
+class CompactCostmapBase : public CostmapInterface {
  public:
   CompactCostmapBase(const CompactCostmapBase&) = delete;
   CompactCostmapBase& operator=(const CompactCostmapBase&) = delete;
@@ -31,17 +32,24 @@ class CompactCostmapBase {
   /// As CostmapBase::reset (the same statuses for the same arguments), but `known` is kept as
   /// a view, not copied: its cells must stay valid and unchanged until the next reset.
   /// O(cells * k^2). All-or-nothing. Allocates nothing.
-  CostmapStatus reset(const GridView& known, const GridFrame& frame, const CostmapParams& params) noexcept;
+  /// (Inline, as every virtual of this class: with no out-of-line virtual function the vtable
+  /// and type info are emitted where the costmap is built, so code compiled with RTTI gets
+  /// them although the core is compiled without.)
+  CostmapStatus reset(const GridView& known, const GridFrame& frame, const CostmapParams& params) noexcept final {
+    return reset_costs(known, frame, params);
+  }
 
   /// As CostmapBase::update: folds in the listed occupancy changes (the whole map when the
   /// list overflowed), appends every cell whose cost changed to `cost_changes` (each at most
   /// once per obstacle flip) and returns the number of obstacle flips. O(flips * k^4).
   /// Allocates nothing.
   std::uint32_t update(const OccupancyGridBase& occupancy, const CellSpan& occupancy_changes,
-                       CellSpan& cost_changes) noexcept;
+                       CellSpan& cost_changes) noexcept final {
+    return update_costs(occupancy, occupancy_changes, cost_changes);
+  }
 
   /// The planner's view: padded, lethal border. O(1).
-  GridView view() const noexcept { return GridView{planning_, width_, height_}; }
+  GridView view() const noexcept final { return GridView{planning_, width_, height_}; }
   std::int32_t width() const noexcept { return width_; }
   std::int32_t height() const noexcept { return height_; }
   /// O(1); lethal outside the map.
@@ -53,6 +61,9 @@ class CompactCostmapBase {
   ~CompactCostmapBase() = default;
 
  private:
+  CostmapStatus reset_costs(const GridView& known, const GridFrame& frame, const CostmapParams& params) noexcept;
+  std::uint32_t update_costs(const OccupancyGridBase& occupancy, const CellSpan& occupancy_changes,
+                             CellSpan& cost_changes) noexcept;
   std::size_t flat(CellXY c) const noexcept {
     return static_cast<std::size_t>(c.y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(c.x);
   }

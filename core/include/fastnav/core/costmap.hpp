@@ -33,15 +33,44 @@ struct CostmapParams {
 
 enum class CostmapStatus : std::uint8_t { ok, too_large, empty, bad_params };
 
+/// What a costmap answers to, whatever its storage: CostmapBase (per-cell obstacle counts,
+/// O(k^2) a flip, about 7 bytes a cell) and CompactCostmapBase (compact_costmap.hpp: the same
+/// costs in about 1.1 bytes a cell, O(k^4) a flip, and a view of the known map instead of a
+/// copy). The navigator holds its costmaps by it. Size-erased; allocates nothing, never throws.
+class CostmapInterface {
+ public:
+  CostmapInterface(const CostmapInterface&) = delete;
+  CostmapInterface& operator=(const CostmapInterface&) = delete;
+
+  /// Takes the known map and builds every cost from scratch (see the implementation for
+  /// whether `known` is copied or must stay unchanged until the next reset). All-or-nothing.
+  virtual CostmapStatus reset(const GridView& known, const GridFrame& frame, const CostmapParams& params) noexcept = 0;
+  /// Folds in the listed occupancy changes (the whole map when the list overflowed) and
+  /// appends the cells whose cost changed to `cost_changes`; returns the obstacle flips.
+  virtual std::uint32_t update(const OccupancyGridBase& occupancy, const CellSpan& occupancy_changes,
+                               CellSpan& cost_changes) noexcept = 0;
+  /// The planner's view: padded, lethal border. O(1).
+  virtual GridView view() const noexcept = 0;
+
+ protected:
+  CostmapInterface() = default;
+  ~CostmapInterface() = default;
+};
+
 /// The algorithm over storage a Costmap<W, H> owns. Not templated on the capacity.
-class CostmapBase {
+class CostmapBase : public CostmapInterface {
  public:
   CostmapBase(const CostmapBase&) = delete;
   CostmapBase& operator=(const CostmapBase&) = delete;
 
   /// Takes the known map (its size becomes the costmap's) and builds every cost from scratch:
   /// O(cells * k^2), k the inflation radius in cells. All-or-nothing. Allocates nothing.
-  CostmapStatus reset(const GridView& known, const GridFrame& frame, const CostmapParams& params) noexcept;
+  /// (Inline, as every virtual of this class: with no out-of-line virtual function the vtable
+  /// and type info are emitted where the costmap is built, so code compiled with RTTI gets
+  /// them although the core is compiled without.)
+  CostmapStatus reset(const GridView& known, const GridFrame& frame, const CostmapParams& params) noexcept final {
+    return reset_costs(known, frame, params);
+  }
 
   /// Folds in the occupancy cells listed in `occupancy_changes` (the grid must have the
   /// costmap's size) and appends every costmap cell whose cost changed to `cost_changes` (a
@@ -50,10 +79,12 @@ class CostmapBase {
   /// An overflowed change list cannot say which cells changed: pass it and the whole map is
   /// re-read from `occupancy` (O(cells), still incremental in its cost updates).
   std::uint32_t update(const OccupancyGridBase& occupancy, const CellSpan& occupancy_changes,
-                       CellSpan& cost_changes) noexcept;
+                       CellSpan& cost_changes) noexcept final {
+    return update_costs(occupancy, occupancy_changes, cost_changes);
+  }
 
   /// The planner's view: padded, lethal border. O(1).
-  GridView view() const noexcept { return GridView{planning_, width_, height_}; }
+  GridView view() const noexcept final { return GridView{planning_, width_, height_}; }
   std::int32_t width() const noexcept { return width_; }
   std::int32_t height() const noexcept { return height_; }
   /// O(1); lethal outside the map.
@@ -74,6 +105,9 @@ class CostmapBase {
   ~CostmapBase() = default;
 
  private:
+  CostmapStatus reset_costs(const GridView& known, const GridFrame& frame, const CostmapParams& params) noexcept;
+  std::uint32_t update_costs(const OccupancyGridBase& occupancy, const CellSpan& occupancy_changes,
+                             CellSpan& cost_changes) noexcept;
   std::size_t flat(CellXY c) const noexcept {
     return static_cast<std::size_t>(c.y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(c.x);
   }
