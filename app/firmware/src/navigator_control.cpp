@@ -32,7 +32,8 @@ hl::ErrorCode refusal(nav::StartError e) noexcept {
     case nav::StartError::goal_outside: return hl::ErrorCode::outside_map;
     case nav::StartError::none:
     case nav::StartError::no_body:
-    case nav::StartError::costmap_refused: break;
+    case nav::StartError::costmap_refused:
+    case nav::StartError::no_incremental_planner: break;
   }
   return hl::ErrorCode::malformed;
 }

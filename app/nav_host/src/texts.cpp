@@ -52,6 +52,8 @@ std::string describe(nav::StartError error, const nav::NavigatorSetup& setup, st
     case nav::StartError::goal_outside: return "the goal is outside the map";
     case nav::StartError::costmap_refused:
       return "the costmap cannot take this map and profile (an inflation radius below the inscribed one?)";
+    case nav::StartError::no_incremental_planner:
+      return "the profile asks for D* Lite (incremental_planner) and the controller's storage has none";
   }
   return "?";
 }

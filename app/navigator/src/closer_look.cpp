@@ -4,7 +4,7 @@
 
 namespace fastnav::nav::detail {
 
-bool CloserLook::look(Route& route, SensedMap& sensed, core::CostmapBase& known_costmap, const core::GridView& known,
+bool CloserLook::look(Route& route, SensedMap& sensed, core::CostmapInterface& known_costmap, const core::GridView& known,
                       const core::GridFrame& frame, const core::CostmapParams& costs, core::CellXY start, core::CellXY goal,
                       const core::Vec2& goal_m, float clear_radius_m, int max_looks) {
   if (count_ >= max_looks) return false;

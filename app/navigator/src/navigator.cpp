@@ -83,6 +83,7 @@ StartError Navigator::start(const NavigatorSetup& setup) {
   auto inside = [&](core::CellXY c) { return c.x >= 0 && c.y >= 0 && c.x < map.width && c.y < map.height; };
   if (!inside(s)) return StartError::start_outside;
   if (!inside(goal_cell_)) return StartError::goal_outside;
+  if (setup_.profile.incremental_planner && storage_.dstar == nullptr) return StartError::no_incremental_planner;
   if (!sensed_.reset(map, setup.frame, costmap_params(), setup_.profile)) return StartError::costmap_refused;
   route_.reset(setup_.profile.incremental_planner, setup_.frame);
   control_.emplace(setup_.profile, robot_model_);

@@ -7,9 +7,9 @@
 namespace fastnav::nav::detail {
 
 void Route::reset(bool incremental, const core::GridFrame& frame) {
-  if (incremental) {
-    mem_.dstar.reset();
-    replanner_ = &mem_.dstar;
+  if (incremental && mem_.dstar != nullptr) {
+    mem_.dstar->reset();
+    replanner_ = mem_.dstar;
   } else {
     replanner_ = &scratch_;
   }

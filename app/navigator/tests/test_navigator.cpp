@@ -266,6 +266,64 @@ TEST_CASE("navigator: bad set-ups are refused with a reason") {
         "map of 120 x 60 cells is over the controller's 96 x 96");
 }
 
+namespace {
+/// The test rooms' storage with a path buffer of 16 cells: a longer path does not fit.
+struct ShortPathCapacities : nav::StorageCapacities<96> {
+  static constexpr std::uint32_t path = 16;
+};
+}  // namespace
+
+TEST_CASE("navigator: a path longer than the storage's path buffer ends the run as a fault (planner failed), stopped") {
+  host_sim::World known = host_sim::World::room(8.0F, 6.0F), world = host_sim::World::room(8.0F, 6.0F);
+  host_sim::SimulatedBase base(world, {{1.5F, 3.0F}, 0.0F});
+  REQUIRE(base.connect(0) == hal::BaseStatus::ok);
+  const auto storage = std::make_unique<nav::NavigatorStorage<96, ShortPathCapacities>>();
+  REQUIRE(storage->path_cells.size() == 16);
+  REQUIRE(storage->path_m.size() == 16 + 66);
+  nav::Navigator navigator(base, *storage, kClock);
+  nav::NavigatorSetup setup;
+  const core::GridView view = known.view();
+  setup.known_map = &view;
+  setup.frame = known.frame();
+  setup.start = {{1.5F, 3.0F}, 0.0F};
+  setup.goal = {6.5F, 3.0F};  // 50 cells away
+  REQUIRE(navigator.start(setup) == nav::StartError::none);
+  CHECK(navigator.run() == NavState::fault);
+  const nav::NavReport& rep = navigator.report();
+  CHECK(rep.end.cause == nav::EndCause::planner_failed);
+  CHECK(rep.end.plan == core::PlanStatus::path_buffer_too_small);
+  CHECK(rep.paths == 0);
+  CHECK(navigator.path().empty());
+  CHECK(nav_host::describe(rep.end) == "planner: path_buffer_too_small");
+  CHECK(base.model().true_pose().position.x() == Approx(1.5F).margin(0.01F));  // it never drove
+}
+
+TEST_CASE("navigator: a storage without D* Lite refuses a profile that asks for it") {
+  struct NoDStar : nav::StorageCapacities<96> {
+    using IncrementalPlanner = nav::NoIncrementalPlanner;
+  };
+  const host_sim::World known = host_sim::World::room(8.0F, 6.0F);
+  host_sim::World world = host_sim::World::room(8.0F, 6.0F);
+  host_sim::SimulatedBase base(world, {{1.5F, 3.0F}, 0.0F});
+  REQUIRE(base.connect(0) == hal::BaseStatus::ok);
+  const auto storage = std::make_unique<nav::NavigatorStorage<96, NoDStar>>();
+  CHECK(storage->dstar == nullptr);
+  nav::Navigator navigator(base, *storage, kClock);
+  nav::NavigatorSetup setup;
+  const core::GridView view = known.view();
+  setup.known_map = &view;
+  setup.frame = known.frame();
+  setup.start = {{1.5F, 3.0F}, 0.0F};
+  setup.goal = {6.5F, 3.0F};
+  setup.profile.incremental_planner = true;
+  CHECK(navigator.start(setup) == nav::StartError::no_incremental_planner);
+  CHECK(nav_host::describe(nav::StartError::no_incremental_planner, setup, storage->max_side).find("D* Lite") !=
+        std::string::npos);
+  setup.profile.incremental_planner = false;
+  REQUIRE(navigator.start(setup) == nav::StartError::none);
+  CHECK(navigator.run() == NavState::arrived);
+}
+
 TEST_CASE("navigator: odometry that does not start at zero (a robot driven before the run)") {
   host_sim::World known = host_sim::World::room(8.0F, 6.0F), world = host_sim::World::room(8.0F, 6.0F);
   host_sim::SimulatedBase base(world, {{1.5F, 2.0F}, 0.0F});

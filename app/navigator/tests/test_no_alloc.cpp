@@ -47,12 +47,22 @@ struct CountedRun {
   unsigned observed_cycles = 0;
 };
 
+/// A microcontroller's storage: the compact fast A* and costmaps, no D* Lite, small lists.
+struct CompactCapacities : nav::StorageCapacities<96> {
+  static constexpr std::uint32_t sensing_list = 256, change_list = 512, pending_list = 1, path = 512;
+  static constexpr std::uint32_t trail = 256, contacts = 64;
+  using Costmap = core::CompactCostmap<96, 96>;
+  using Planner = core::CompactFastAStar<96, 96, 512>;
+  using IncrementalPlanner = nav::NoIncrementalPlanner;
+};
+
 /// Starts a navigator on the room (the world holds `world` too), then counts heap use over
 /// the whole run, start to end.
+template <class Storage = nav::NavigatorStorage<96>>  // the rooms: 80 x 60 cells
 CountedRun counted_run(const nav::Profile& profile, host_sim::World& known, host_sim::World& world, core::Pose2 start,
                        core::Vec2 goal, nav::NavObserver* host_observer = nullptr) {
   static test::SteadyClock clock;
-  auto storage = std::make_unique<nav::NavigatorStorage<96>>();  // the rooms: 80 x 60 cells
+  auto storage = std::make_unique<Storage>();
   host_sim::SimulatedBase base(world, start);
   REQUIRE(base.connect(0) == hal::BaseStatus::ok);
   nav::Navigator navigator(base, *storage, clock);
@@ -91,6 +101,18 @@ TEST_CASE("navigator: a run around a box the map lacks allocates nothing, with D
     CHECK(r.observed_cycles == r.report.cycles);
     CHECK(r.heap.total() == 0);
   }
+}
+
+TEST_CASE("navigator: a run around a box the map lacks allocates nothing on a compact storage (no D* Lite)") {
+  host_sim::World known = host_sim::World::room(8.0F, 6.0F), world = host_sim::World::room(8.0F, 6.0F);
+  box(world, 3.5F, 2.5F, 4.3F, 3.5F);
+  nav::Profile profile;
+  profile.incremental_planner = false;
+  const CountedRun r = counted_run<nav::NavigatorStorage<96, CompactCapacities>>(profile, known, world, {{1.5F, 3.0F}, 0.0F},
+                                                                                 {6.5F, 3.0F});
+  REQUIRE(r.end == NavState::arrived);
+  CHECK(r.report.replans >= 1);
+  CHECK(r.heap.total() == 0);
 }
 
 TEST_CASE("navigator: a run with contacts and recoveries (no limiters, late sensing) allocates nothing") {

@@ -183,7 +183,11 @@ TEST_CASE("parts: a full trail keeps its newer half, oldest first, in one piece"
 
 // The host's storage keeps the buffer sizes the controller had before it was static (its
 // figures stay the same); a small map's buffers shrink to its cell count.
-static_assert(nav::detail::StorageSizes<1024>::change_list == 1U << 16);
-static_assert(nav::detail::StorageSizes<1024>::sensing_list == 1U << 14);
-static_assert(nav::detail::StorageSizes<1024>::path == 1U << 16);
-static_assert(nav::detail::StorageSizes<40>::path == 1600);
+static_assert(nav::StorageCapacities<1024>::change_list == 1U << 16);
+static_assert(nav::StorageCapacities<1024>::pending_list == 1U << 16);
+static_assert(nav::StorageCapacities<1024>::sensing_list == 1U << 14);
+static_assert(nav::StorageCapacities<1024>::path == 1U << 16);
+static_assert(nav::StorageCapacities<1024>::trail == nav::kDefaultTrailCycles);
+static_assert(nav::StorageCapacities<1024>::contacts == nav::kDefaultContactCells);
+static_assert(nav::StorageCapacities<40>::path == 1600);
+static_assert(nav::NavigatorStorage<40>::has_incremental_planner);

@@ -15,7 +15,11 @@ namespace fastnav::cortex_m {
 inline constexpr std::int32_t kFirmwareMapSide = 80;
 /// 1024 cycles of trail (102 s at the Pioneer's 100 ms; a longer run keeps the newer half),
 /// 256 bumper contact cells.
-using FirmwareStorage = nav::NavigatorStorage<kFirmwareMapSide, 1024, 256>;
+struct FirmwareCapacities : nav::StorageCapacities<kFirmwareMapSide> {
+  static constexpr std::uint32_t trail = 1024;
+  static constexpr std::uint32_t contacts = 256;
+};
+using FirmwareStorage = nav::NavigatorStorage<kFirmwareMapSide, FirmwareCapacities>;
 static_assert(kFirmwareMapSide >= kRoomWidth && kFirmwareMapSide >= kRoomHeight, "the default room fits");
 
 inline constexpr std::size_t kFirmwareRamBytes = 1024 * 1024;

@@ -67,6 +67,7 @@ enum class StartError : std::uint8_t {
   start_outside,      ///< the start lies outside the map
   goal_outside,       ///< the goal lies outside the map
   costmap_refused,    ///< the costmap cannot take this map and these radii
+  no_incremental_planner,  ///< the profile asks for D* Lite and the storage has none
 };
 
 enum class NavEventKind : std::uint8_t {

@@ -50,7 +50,9 @@ struct NavReport {
 };
 
 struct NavigatorSetup {
-  const core::GridView* known_map = nullptr;  ///< the map the controller is given
+  /// The map the controller is given: it must stay valid and unchanged until the run ends (the
+  /// navigator plans on it, and a storage's compact costmaps keep a view of it, not a copy).
+  const core::GridView* known_map = nullptr;
   core::GridFrame frame{};                    ///< its metric frame
   core::Pose2 start{};                        ///< where the robot stands in the map at odometry 0
   core::Vec2 goal = core::Vec2::Zero();
@@ -69,7 +71,8 @@ class Navigator {
   Navigator& operator=(const Navigator&) = delete;
 
   /// Takes the map, the start and the goal; StartError::none on success, else why not (a map
-  /// larger than the storage, a start or goal outside it). Enables the motors. Starts the run
+  /// larger than the storage, a start or goal outside it, a profile asking for D* Lite of a
+  /// storage without one). Enables the motors. Starts the run
   /// at state `plan`. O(cells x inflation area) for the costmap; allocates nothing.
   StartError start(const NavigatorSetup& setup);
   /// One control cycle: waits for the robot's next state (at most ~2 SIP periods), then

@@ -8,7 +8,10 @@
 #include <array>
 #include <cstdint>
 #include <span>
+#include <type_traits>
 
+#include "fastnav/core/compact_costmap.hpp"
+#include "fastnav/core/compact_planner.hpp"
 #include "fastnav/core/costmap.hpp"
 #include "fastnav/core/dstar_lite.hpp"
 #include "fastnav/core/geometry.hpp"
@@ -26,10 +29,10 @@ class NavigatorStorageBase {
 
   std::int32_t max_side;                    ///< maps up to max_side x max_side cells
   core::OccupancyGridBase& occupancy;       ///< what the sonars and bumpers found
-  core::CostmapBase& costmap;               ///< known map and sensed obstacles, inflated
-  core::CostmapBase& known_costmap;         ///< the known map alone, inflated (the closer look)
-  core::PlannerBase& astar;                 ///< the fast A* (from scratch, and one-off searches)
-  core::DStarLiteBase& dstar;               ///< D* Lite (repairs its last search)
+  core::CostmapInterface& costmap;          ///< known map and sensed obstacles, inflated
+  core::CostmapInterface& known_costmap;    ///< the known map alone, inflated (the closer look)
+  core::Planner& astar;                     ///< the fast A* (from scratch, and one-off searches)
+  core::DStarLiteBase* dstar;               ///< D* Lite (repairs its last search); null: none
   std::span<core::CellXY> occupancy_changes;  ///< one sensing's occupancy changes
   std::span<core::CellXY> cost_changes;       ///< one fold's cost changes
   std::span<core::CellXY> pending;            ///< cost changes since the last plan
@@ -40,8 +43,8 @@ class NavigatorStorageBase {
   std::span<core::CellXY> contacts;           ///< cells a bumper found occupied
 
  protected:
-  NavigatorStorageBase(std::int32_t side, core::OccupancyGridBase& occ, core::CostmapBase& costs,
-                       core::CostmapBase& known_costs, core::PlannerBase& fast_astar, core::DStarLiteBase& dstar_lite,
+  NavigatorStorageBase(std::int32_t side, core::OccupancyGridBase& occ, core::CostmapInterface& costs,
+                       core::CostmapInterface& known_costs, core::Planner& fast_astar, core::DStarLiteBase* dstar_lite,
                        std::span<core::CellXY> occ_changes, std::span<core::CellXY> cost_changes_,
                        std::span<core::CellXY> pending_, std::span<core::CellXY> path, std::span<core::CellXY> kept,
                        std::span<core::Vec2> metres, std::span<core::Vec2> trail_,
@@ -53,62 +56,94 @@ class NavigatorStorageBase {
   ~NavigatorStorageBase() = default;
 };
 
-namespace detail {
-
-/// The buffers' sizes for maps up to MaxSide a side: a list holds at most every cell (and
-/// never more than the host's 2^16, 2^14 for one sensing).
-template <std::int32_t MaxSide>
-struct StorageSizes {
-  static constexpr std::uint32_t cells = static_cast<std::uint32_t>(MaxSide) * static_cast<std::uint32_t>(MaxSide);
-  static constexpr std::uint32_t change_list = std::min<std::uint32_t>(cells, 1U << 16);
-  static constexpr std::uint32_t sensing_list = std::min<std::uint32_t>(cells, 1U << 14);
-  static constexpr std::uint32_t path = std::min<std::uint32_t>(cells, 1U << 16);
-  /// The robot, the escape's way (at most 64 cells) and the path's cells.
-  static constexpr std::uint32_t path_points = path + 66;
-};
-
-template <std::int32_t MaxSide, std::uint32_t TrailCapacity, std::uint32_t ContactCapacity>
-struct NavigatorArrays {
-  using Sizes = StorageSizes<MaxSide>;
-  core::OccupancyGrid<MaxSide, MaxSide> occupancy_store;
-  core::Costmap<MaxSide, MaxSide> costmap_store;
-  core::Costmap<MaxSide, MaxSide> known_costmap_store;
-  core::FastAStar<MaxSide, MaxSide> astar_store;
-  core::DStarLite<MaxSide, MaxSide> dstar_store;
-  std::array<core::CellXY, Sizes::sensing_list> occupancy_changes_store;
-  std::array<core::CellXY, Sizes::change_list> cost_changes_store;
-  std::array<core::CellXY, Sizes::change_list> pending_store;
-  std::array<core::CellXY, Sizes::path> path_cells_store;
-  std::array<core::CellXY, Sizes::path> kept_cells_store;
-  std::array<core::Vec2, Sizes::path_points> path_m_store;
-  std::array<core::Vec2, TrailCapacity> trail_store;
-  std::array<core::CellXY, ContactCapacity> contacts_store;
-};
-
-}  // namespace detail
-
 /// Cycles of trail kept by default: 819 s at the Pioneer's 100 ms, above the default run's
 /// 600 s limit, so a host run keeps all of it; a longer run keeps the newer half when full.
 inline constexpr std::uint32_t kDefaultTrailCycles = 8192;
 /// Distinct bumper contact cells kept (each contact marks at most 18).
 inline constexpr std::uint32_t kDefaultContactCells = 1024;
 
-/// Storage for maps up to MaxSide x MaxSide cells, TrailCapacity cycles of trail and
-/// ContactCapacity contact cells. Construction zero-fills it: O(MaxSide^2); allocates nothing.
-/// Large (about 70 bytes a cell): put it in static storage, or allocate the object on a host.
-template <std::int32_t MaxSide, std::uint32_t TrailCapacity = kDefaultTrailCycles,
-          std::uint32_t ContactCapacity = kDefaultContactCells>
-class NavigatorStorage final : private detail::NavigatorArrays<MaxSide, TrailCapacity, ContactCapacity>,
-                               public NavigatorStorageBase {
-  using A = detail::NavigatorArrays<MaxSide, TrailCapacity, ContactCapacity>;
+/// A storage's IncrementalPlanner when it has no D* Lite: Navigator::start then refuses a
+/// profile with incremental_planner (StartError::no_incremental_planner). Holds nothing.
+struct NoIncrementalPlanner {};
+
+/// What a NavigatorStorage<MaxSide, Capacities> holds besides the grids of MaxSide a side: the
+/// lists' capacities and the planners' and costmaps' types. These are the host's: every list
+/// holds every cell (never more than 2^16, 2^14 for one sensing), the fast A* and D* Lite with
+/// every cell open, costmaps with per-cell counts. A smaller storage derives from it and
+/// redefines what it changes (targets/cortex_m/firmware/firmware_sizes.hpp). When a list is
+/// full: a change list overflows (the costmap re-reads the whole map, the route counts as
+/// touched, the next plan starts from scratch); a path that does not fit is the planner's
+/// path_buffer_too_small (the run ends as a fault, planner_failed); the trail keeps its newer
+/// half, the contacts their oldest cells.
+template <std::int32_t MaxSide>
+struct StorageCapacities {
+  static constexpr std::uint32_t cells = static_cast<std::uint32_t>(MaxSide) * static_cast<std::uint32_t>(MaxSide);
+  static constexpr std::uint32_t sensing_list = std::min<std::uint32_t>(cells, 1U << 14);  ///< one sensing's occupancy changes
+  static constexpr std::uint32_t change_list = std::min<std::uint32_t>(cells, 1U << 16);   ///< one fold's cost changes
+  static constexpr std::uint32_t pending_list = change_list;  ///< cost changes since the last plan (D* Lite's input)
+  static constexpr std::uint32_t path = std::min<std::uint32_t>(cells, 1U << 16);  ///< route cells
+  static constexpr std::uint32_t trail = kDefaultTrailCycles;
+  static constexpr std::uint32_t contacts = kDefaultContactCells;
+  using Costmap = core::Costmap<MaxSide, MaxSide>;
+  using Planner = core::FastAStar<MaxSide, MaxSide>;
+  /// core::DStarLite<...>, or NoIncrementalPlanner.
+  using IncrementalPlanner = core::DStarLite<MaxSide, MaxSide>;
+};
+
+namespace detail {
+
+template <std::int32_t MaxSide, class C>
+struct NavigatorArrays {
+  static constexpr bool has_incremental = !std::is_same_v<typename C::IncrementalPlanner, NoIncrementalPlanner>;
+  /// The robot, the escape's way (at most 64 cells) and the path's cells.
+  static constexpr std::uint32_t path_points = C::path + 66;
+  core::OccupancyGrid<MaxSide, MaxSide> occupancy_store;
+  typename C::Costmap costmap_store;
+  typename C::Costmap known_costmap_store;
+  typename C::Planner astar_store;
+  [[no_unique_address]] typename C::IncrementalPlanner dstar_store;
+  std::array<core::CellXY, C::sensing_list> occupancy_changes_store;
+  std::array<core::CellXY, C::change_list> cost_changes_store;
+  std::array<core::CellXY, C::pending_list> pending_store;
+  std::array<core::CellXY, C::path> path_cells_store;
+  std::array<core::CellXY, C::path> kept_cells_store;
+  std::array<core::Vec2, path_points> path_m_store;
+  std::array<core::Vec2, C::trail> trail_store;
+  std::array<core::CellXY, C::contacts> contacts_store;
+
+  core::DStarLiteBase* dstar_or_null() noexcept {
+    if constexpr (has_incremental) return &dstar_store;
+    else return nullptr;
+  }
+};
+
+}  // namespace detail
+
+/// Storage for maps up to MaxSide x MaxSide cells, with the lists, planners and costmaps that
+/// Capacities names (StorageCapacities<MaxSide>: the host's). Construction zero-fills it:
+/// O(MaxSide^2); allocates nothing. Large (about 70 bytes a cell with the host's capacities):
+/// put it in static storage, or allocate the object on a host.
+template <std::int32_t MaxSide, class Capacities = StorageCapacities<MaxSide>>
+class NavigatorStorage final : private detail::NavigatorArrays<MaxSide, Capacities>, public NavigatorStorageBase {
+  using A = detail::NavigatorArrays<MaxSide, Capacities>;
   static_assert(MaxSide >= 1, "a map has a cell");
-  static_assert(TrailCapacity >= 2 && ContactCapacity >= 18, "a trail has a segment and a contact its arc");
+  static_assert(Capacities::trail >= 2 && Capacities::contacts >= 18, "a trail has a segment and a contact its arc");
+  static_assert(Capacities::sensing_list >= 1 && Capacities::change_list >= 1 && Capacities::pending_list >= 1 &&
+                    Capacities::path >= 2,
+                "every list holds something");
+  static_assert(std::is_base_of_v<core::CostmapInterface, typename Capacities::Costmap>, "a costmap");
+  static_assert(std::is_base_of_v<core::Planner, typename Capacities::Planner>, "a fast A*");
+  static_assert(!A::has_incremental || std::is_base_of_v<core::DStarLiteBase, typename Capacities::IncrementalPlanner>,
+                "D* Lite or NoIncrementalPlanner");
 
  public:
+  using capacities = Capacities;
+  static constexpr bool has_incremental_planner = A::has_incremental;
+
   NavigatorStorage() noexcept
       : A(),
         NavigatorStorageBase(MaxSide, A::occupancy_store, A::costmap_store, A::known_costmap_store, A::astar_store,
-                             A::dstar_store, A::occupancy_changes_store, A::cost_changes_store, A::pending_store,
+                             A::dstar_or_null(), A::occupancy_changes_store, A::cost_changes_store, A::pending_store,
                              A::path_cells_store, A::kept_cells_store, A::path_m_store, A::trail_store,
                              A::contacts_store) {}
 };

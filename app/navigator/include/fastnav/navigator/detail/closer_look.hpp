@@ -24,7 +24,7 @@ class CloserLook {
   /// (`max_looks`), the known map has no way either, or nothing sensed blocks it. The known
   /// map's costmap is built in `known_costmap` on the first look of a run.
   /// O(a search on the known map + forgotten places x their discs); allocates nothing.
-  bool look(Route& route, SensedMap& sensed, core::CostmapBase& known_costmap, const core::GridView& known,
+  bool look(Route& route, SensedMap& sensed, core::CostmapInterface& known_costmap, const core::GridView& known,
             const core::GridFrame& frame, const core::CostmapParams& costs, core::CellXY start, core::CellXY goal,
             const core::Vec2& goal_m, float clear_radius_m, int max_looks);
   int count() const noexcept { return count_; }

@@ -26,8 +26,8 @@ class Route {
   Route(const Route&) = delete;
   Route& operator=(const Route&) = delete;
 
-  /// Forgets the path; the next plans use D* Lite (`incremental`, started over) or the fast
-  /// A* from scratch. O(1).
+  /// Forgets the path; the next plans use D* Lite (`incremental` and the storage has one,
+  /// started over) or the fast A* from scratch. O(1).
   void reset(bool incremental, const core::GridFrame& frame);
 
   struct Outcome {
