@@ -23,16 +23,18 @@ Escape find_escape(const core::GridView& costs, core::CellXY start, float footpr
     const float dx = static_cast<float>(c.x - start.x), dy = static_cast<float>(c.y - start.y);
     return dx * dx + dy * dy <= covered2;
   };
+  auto cell_at = [&](std::int32_t i) { return core::CellXY{start.x + i % kSide - kMaxEscapeCells, start.y + i / kSide - kMaxEscapeCells}; };
+  // Both by local index (2 bytes a cell, not a CellXY's 8: on a microcontroller's stack).
   std::array<std::int16_t, kSide * kSide> parent;  // local index of the cell it was reached from
   parent.fill(kUnseen);
-  std::array<core::CellXY, kSide * kSide> queue{};
+  std::array<std::int16_t, kSide * kSide> queue{};
   std::size_t head = 0, tail = 0;
-  queue[tail++] = start;
+  queue[tail++] = static_cast<std::int16_t>(local(start));
   parent[static_cast<std::size_t>(local(start))] = static_cast<std::int16_t>(local(start));
   static constexpr std::int32_t kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
   static constexpr std::int32_t kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
   while (head < tail) {
-    const core::CellXY c = queue[head++];
+    const core::CellXY c = cell_at(queue[head++]);
     if (costs.at(c) < core::cost::inscribed && (c.x != start.x || c.y != start.y)) {
       out.found = true;
       out.exit = c;
@@ -43,7 +45,7 @@ Escape find_escape(const core::GridView& costs, core::CellXY start, float footpr
       if (!passable(n) || parent[static_cast<std::size_t>(local(n))] != kUnseen) continue;
       if (k >= 4 && (!passable({c.x + kDx[k], c.y}) || !passable({c.x, c.y + kDy[k]}))) continue;
       parent[static_cast<std::size_t>(local(n))] = static_cast<std::int16_t>(local(c));
-      queue[tail++] = n;
+      queue[tail++] = static_cast<std::int16_t>(local(n));
     }
   }
   if (!out.found) return out;
@@ -51,8 +53,7 @@ Escape find_escape(const core::GridView& costs, core::CellXY start, float footpr
   std::uint32_t n = 0;
   for (core::CellXY c = out.exit; (c.x != start.x || c.y != start.y) && n < out.way.size();) {
     out.way[n++] = c;
-    const std::int16_t p = parent[static_cast<std::size_t>(local(c))];
-    c = core::CellXY{start.x + p % kSide - kMaxEscapeCells, start.y + p / kSide - kMaxEscapeCells};
+    c = cell_at(parent[static_cast<std::size_t>(local(c))]);
   }
   const bool whole = n < out.way.size() || (n == out.way.size() && parent[static_cast<std::size_t>(local(out.way[n - 1]))] == local(start));
   if (!whole) {
