@@ -11,6 +11,10 @@ paper-room  the simulator serves the paper's room with O1 and O2 (the firmware's
             when the board reports `arrived` and the simulator's ground truth (its JSON line
             on SIGTERM) is within 0.25 m of D with no collision.
 
+At the end the board's stack is read through QEMU's monitor (pmemsave of the image's .stack
+section, which the startup paints with 0xDEADBEEF) and its high-water mark printed; a mark
+above 90 % of the stack fails the test (firmware.ld's STACK_SIZE needs more margin).
+
 Everything runs under the hard time-out; a failure says which part failed (the robot's UART,
 the host link, the controller's state) with the last status and the simulator's log.
 """
@@ -23,14 +27,18 @@ import math
 import os
 import signal
 import socket
+import struct
 import subprocess
 import sys
+import tempfile
 import threading
 import time
 
 GOAL_D = (5.0, 7.0)
 ARRIVAL_TOLERANCE_M = 0.25
 TERMINAL = {"arrived", "unreachable", "fault"}
+STACK_PAINT = 0xDEADBEEF
+STACK_LIMIT = 0.9
 
 
 class Failure(Exception):
@@ -112,14 +120,59 @@ def truth_of(sim: Process) -> dict:
     raise Failure("the simulator printed no ground truth on SIGTERM")
 
 
+def elf_section(image: str, name: str) -> tuple[int, int]:
+    """(address, size) of a section of a little-endian ELF32 image."""
+    with open(image, "rb") as f:
+        data = f.read()
+    if data[:4] != b"\x7fELF" or data[4] != 1:
+        raise Failure(f"{image} is not an ELF32 image")
+    shoff, = struct.unpack_from("<I", data, 0x20)
+    shentsize, shnum, shstrndx = struct.unpack_from("<HHH", data, 0x2E)
+    def header(i: int) -> tuple:
+        return struct.unpack_from("<IIIIIIIIII", data, shoff + i * shentsize)
+    strtab_offset = header(shstrndx)[4]
+    for i in range(shnum):
+        h = header(i)
+        start = strtab_offset + h[0]
+        if data[start:data.index(b"\0", start)].decode() == name:
+            return h[3], h[5]
+    raise Failure(f"{image} has no {name} section")
+
+
+def stack_high_water(monitor: str, image: str) -> tuple[int, int]:
+    """(bytes used, stack size): the board's .stack read through QEMU's monitor socket."""
+    address, size = elf_section(image, ".stack")
+    with tempfile.TemporaryDirectory() as tmp:
+        dump = os.path.join(tmp, "stack.bin")
+        with socket.socket(socket.AF_UNIX, socket.SOCK_STREAM) as s:
+            s.connect(monitor)
+            s.settimeout(5.0)
+            greeting = b""
+            while b"(qemu)" not in greeting:
+                greeting += s.recv(4096)
+            # The file name quoted: unquoted, "SIZE /path" would parse as a division.
+            s.sendall(f'pmemsave {address:#x} {size} "{dump}"\n'.encode())
+            deadline = time.monotonic() + 10
+            while time.monotonic() < deadline and (not os.path.exists(dump) or os.path.getsize(dump) < size):
+                time.sleep(0.1)
+        with open(dump, "rb") as f:
+            words = struct.unpack(f"<{size // 4}I", f.read(size))
+    untouched = 0
+    while untouched < len(words) and words[untouched] == STACK_PAINT:  # the stack grows down
+        untouched += 1
+    return size - 4 * untouched, size
+
+
 def paper_room(args: argparse.Namespace, deadline: float) -> None:
     robot_port, host_port = free_port(), free_port()
     sim = Process("robot-sim", [args.robot_sim, "--tcp", f"127.0.0.1:{robot_port}", "--scenario", "paper-room",
                                 "--obstacles", str(args.obstacles)])
     qemu = None
+    tmp = tempfile.TemporaryDirectory()
+    monitor = os.path.join(tmp.name, "monitor")
     try:
         sim.wait_for_line("listening on tcp", min(deadline, time.monotonic() + 10))
-        qemu = Process("qemu", [args.qemu, "-M", "mps2-an386", "-nographic", "-monitor", "none",
+        qemu = Process("qemu", [args.qemu, "-M", "mps2-an386", "-nographic", "-monitor", f"unix:{monitor},server,nowait",
                                 "-serial", f"tcp:127.0.0.1:{robot_port}",
                                 "-serial", f"tcp:127.0.0.1:{host_port},server,nowait", "-kernel", args.image])
         last: dict | None = None
@@ -145,6 +198,8 @@ def paper_room(args: argparse.Namespace, deadline: float) -> None:
                 raise Failure("UART1 (the host link) never answered `fastnav mcu status`")
             raise Failure(f"time-out: the controller was still in state '{last['state']}' (states seen: "
                           f"{' -> '.join(states)}); {uart0_state(sim)}; last status {json.dumps(last)}")
+        used, size = stack_high_water(monitor, args.image)
+        print(f"run_firmware_test: stack high-water mark {used} of {size} bytes ({100.0 * used / size:.0f} %)")
         sim.stop()
         truth = truth_of(sim)
         error = math.hypot(truth["true_x_m"] - GOAL_D[0], truth["true_y_m"] - GOAL_D[1])
@@ -156,6 +211,8 @@ def paper_room(args: argparse.Namespace, deadline: float) -> None:
             raise Failure(f"the robot truly stands {error:.3f} m from D (at most {ARRIVAL_TOLERANCE_M} m)")
         if truth["collisions"] != 0:
             raise Failure(f"{truth['collisions']} collisions in the simulator's ground truth")
+        if used > STACK_LIMIT * size:
+            raise Failure(f"the stack's high-water mark {used} B is above {STACK_LIMIT:.0%} of its {size} B")
     except Failure as f:
         print(f"run_firmware_test: FAIL: {f}")
         print(sim.tail())
@@ -166,6 +223,7 @@ def paper_room(args: argparse.Namespace, deadline: float) -> None:
         if qemu is not None:
             qemu.stop(signal.SIGKILL)
         sim.stop()
+        tmp.cleanup()
 
 
 def main() -> int:
