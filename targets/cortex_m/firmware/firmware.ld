@@ -6,9 +6,9 @@
 MEMORY
 {
   FLASH (rx)  : ORIGIN = 0x00000000, LENGTH = 4M
-  RAM   (rwx) : ORIGIN = 0x20000000, LENGTH = 1024K - 64
+  RAM   (rwx) : ORIGIN = 0x20000000, LENGTH = 128K - 64
 }
 
-STACK_SIZE = 16K;  /* firmware_sizes.hpp: kFirmwareStackBytes */
+STACK_SIZE = 12K;  /* firmware_sizes.hpp: kFirmwareStackBytes */
 
 INCLUDE mps2_an386_sections.ld

@@ -6,6 +6,9 @@
 #include <cstdint>
 
 #include "fastnav/hal/time.hpp"
+#include "fastnav/core/compact_costmap.hpp"
+#include "fastnav/core/compact_planner.hpp"
+#include "fastnav/navigator/profile.hpp"
 #include "fastnav/navigator/storage.hpp"
 #include "paper_room.hpp"
 
@@ -13,17 +16,49 @@ namespace fastnav::cortex_m {
 
 /// Maps up to this many cells a side: the paper room (60 x 80) and uploads as large.
 inline constexpr std::int32_t kFirmwareMapSide = 80;
-/// 1024 cycles of trail (102 s at the Pioneer's 100 ms; a longer run keeps the newer half),
-/// 256 bumper contact cells.
+
+/// The controller's storage on the board: the host's grids for 80 x 80 maps, but the compact
+/// fast A* and costmaps, no D* Lite (the firmware replans from scratch:
+/// firmware_profile()) and lists sized for a room, not for every cell. What a full list does
+/// is nav::StorageCapacities' comment; the sizes below are measured on the host
+/// (app/navigator/tests/test_firmware_storage.cpp runs this storage on the paper room).
 struct FirmwareCapacities : nav::StorageCapacities<kFirmwareMapSide> {
+  /// Open cells at once: the paper room's plans peak at 224 (random rooms that fit: 320).
+  static constexpr std::size_t open_slots = 512;
+  /// One sensing's occupancy changes (16 sonars): the paper room's first sensings list up to
+  /// about 900, later ones fewer; more overflow, and the costmap re-reads the map (O(cells)).
+  static constexpr std::uint32_t sensing_list = 256;
+  /// One fold's cost changes: at most 192 in the paper room (234 in random rooms); more
+  /// overflow, and the route counts as touched (a replan).
+  static constexpr std::uint32_t change_list = 512;
+  /// Only D* Lite reads the changes since the last plan: a from-scratch plan ignores them.
+  static constexpr std::uint32_t pending_list = 1;
+  /// Route cells: the paper room's paths have at most 61 (25.6 m fit); a longer path makes
+  /// the plan path_buffer_too_small, and the run ends as a fault (planner failed).
+  static constexpr std::uint32_t path = 256;
+  /// 1024 cycles of trail (102 s at the Pioneer's 100 ms; a longer run keeps the newer half),
+  /// 256 bumper contact cells.
   static constexpr std::uint32_t trail = 1024;
   static constexpr std::uint32_t contacts = 256;
+  using Costmap = core::CompactCostmap<kFirmwareMapSide, kFirmwareMapSide>;
+  using Planner = core::CompactFastAStar<kFirmwareMapSide, kFirmwareMapSide, open_slots>;
+  using IncrementalPlanner = nav::NoIncrementalPlanner;
 };
 using FirmwareStorage = nav::NavigatorStorage<kFirmwareMapSide, FirmwareCapacities>;
 static_assert(kFirmwareMapSide >= kRoomWidth && kFirmwareMapSide >= kRoomHeight, "the default room fits");
 
-inline constexpr std::size_t kFirmwareRamBytes = 1024 * 1024;
-inline constexpr std::size_t kFirmwareStackBytes = 16 * 1024;
+/// The navigator's profile on the board: the default ("fastnav"), planning from scratch with
+/// the fast A* (the storage has no D* Lite).
+inline nav::Profile firmware_profile() noexcept {
+  nav::Profile p;
+  p.incremental_planner = FirmwareStorage::has_incremental_planner;
+  return p;
+}
+
+/// RAM as linked: data + bss + stack + the 64-byte fault record (firmware.ld's RAM).
+inline constexpr std::size_t kFirmwareRamBytes = 128 * 1024;
+inline constexpr std::size_t kFirmwareStackBytes = 12 * 1024;
+static_assert(sizeof(FirmwareStorage) + kFirmwareStackBytes < kFirmwareRamBytes, "the storage and the stack fit the RAM");
 
 /// UART0: the Pioneer's own default; UART1: the host link.
 inline constexpr std::uint32_t kRobotBaud = 9600;

@@ -49,7 +49,7 @@ struct Firmware {
   explicit Firmware(Board& b) noexcept
       : robot(b.robot_uart(), b.clock()),
         navigator(robot, storage, b.clock()),
-        control(navigator, robot, nav::Profile{}),
+        control(navigator, robot, firmware_profile()),
         host_link(b.host_uart(), map_store, control, kFirmwareVersion) {}
 };
 std::optional<Firmware> firmware_objects;
