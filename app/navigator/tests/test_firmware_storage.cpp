@@ -221,9 +221,10 @@ TEST_CASE("navigator: the firmware's storage drives the paper room to D; its pla
   CHECK(3 * demand.path_cells <= FirmwareCapacities::path);
 }
 
-TEST_CASE("navigator: the firmware's storage on the random scenarios that fit its maps (demand, not a bound)") {
+TEST_CASE("navigator: the firmware's storage on the random scenarios that fit its maps: arrives where the truth lets it") {
   demand = Demand{};
   const auto probe = std::make_unique<ProbeStorage>();
+  const auto storage = std::make_unique<FirmwareStorage>();
   int runs = 0, arrived = 0;
   for (std::uint64_t seed = 1; seed <= 60; ++seed) {
     scenarios::ScenarioOrError s = scenarios::make_scenario("random", 0, seed, body());
@@ -231,7 +232,11 @@ TEST_CASE("navigator: the firmware's storage on the random scenarios that fit it
     const scenarios::Scenario& sc = *s.scenario;
     if (sc.known->width() > kSide || sc.known->height() > kSide) continue;
     ++runs;
-    arrived += drive(*probe, sc, 1).end == nav::NavState::arrived ? 1 : 0;
+    const nav::NavState end = drive(*probe, sc, 1).end;
+    INFO("random scenario " << seed);
+    CHECK((end == nav::NavState::arrived) == sc.goal_reachable_in_truth);  // arrives where it can
+    CHECK((drive(*storage, sc, 1).end == nav::NavState::arrived) == sc.goal_reachable_in_truth);  // its own lists too
+    arrived += end == nav::NavState::arrived ? 1 : 0;
   }
   std::printf("firmware storage, %d random scenarios that fit (%d arrived): %u plans, open list <= %zu slots (of %zu), "
               "path <= %u cells (of %u), sensing <= %u changes (of %u; %u over), fold <= %u changes (of %u; %u over)\n",
