@@ -81,7 +81,7 @@ struct Firmware {
   Firmware(Board& b, const mcu::cortex_m::BootRecord& boot) noexcept
       : robot(b.robot_uart(), b.clock()),
         navigator(robot, storage, b.clock()),
-        control(navigator, robot, nav::Profile{}),
+        control(navigator, robot, firmware_profile()),
         health(control, boot),
         host_link(b.host_uart(), map_store, control, kFirmwareVersion, &health) {}
 };

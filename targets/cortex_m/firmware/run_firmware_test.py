@@ -22,6 +22,10 @@ rooms       for each seed, `fastnav scenario random --seed N` writes the room's 
             robot reach is `arrived` within 0.25 m in truth, any other is `unreachable`; and no
             room has a collision. K rooms run at once (each its own simulator and board).
 
+After the paper room, `fastnav mcu health` reads the board's figures: its cycle count must be
+the status's, and its stack high-water mark (the startup paints the stack) at most 90 % of the
+stack (else firmware.ld's STACK_SIZE needs more margin).
+
 Everything runs under the hard time-out; a failure says which part failed (the robot's UART,
 the host link, the controller's state) with the last status and the simulator's log.
 """
@@ -45,6 +49,9 @@ TERMINAL = {"arrived", "unreachable", "fault"}
 # The host side's patience: QEMU delivers a UART's bytes one by one from its event loop, so on a
 # loaded machine (many boards at once in CI) a reply can take longer than the tool's 0.5 s.
 PATIENT = ["--reply-timeout", "2", "--attempts", "5"]
+# The stack's high-water mark (`fastnav mcu health`: the startup paints the stack) may reach
+# this share of firmware.ld's STACK_SIZE at most.
+STACK_LIMIT = 0.9
 
 
 class Failure(Exception):
@@ -190,8 +197,10 @@ def paper_room(args: argparse.Namespace, deadline: float) -> None:
                 json.dump({"health": figures, "status": last}, out)
         if figures["cycles"] != last["cycles"]:
             raise Failure(f"the board measured {figures['cycles']} cycles but ran {last['cycles']}")
-        if not 0 < figures["stack_used_bytes"] < figures["stack_bytes"]:
-            raise Failure(f"stack use {figures['stack_used_bytes']} of {figures['stack_bytes']} bytes")
+        used, size = figures["stack_used_bytes"], figures["stack_bytes"]
+        print(f"run_firmware_test: stack high-water mark {used} of {size} bytes ({100.0 * used / size:.0f} %)")
+        if not 0 < used <= STACK_LIMIT * size:
+            raise Failure(f"stack use {used} of {size} bytes: above {STACK_LIMIT:.0%} (firmware.ld's STACK_SIZE needs more margin)")
         sim.stop()
         truth = truth_of(sim)
         error = math.hypot(truth["true_x_m"] - GOAL_D[0], truth["true_y_m"] - GOAL_D[1])
