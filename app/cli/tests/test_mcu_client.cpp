@@ -4,6 +4,7 @@
 // retry after a lost reply applied once.
 #include <catch2/catch.hpp>
 
+#include <sys/ioctl.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -178,13 +179,19 @@ TEST_CASE("mcu client: a board that does not answer is tried again, then reporte
 
 TEST_CASE("mcu client: a goal whose reply is late is sent again, and the board starts one run") {
   Board b;
-  McuClient client(*b.host_end, b.clock, 9, McuTiming{30 * hal::kMicrosPerMilli, 5});
+  // Many tries: on a loaded machine (a sanitizer build) the board's thread may answer slowly.
+  McuClient client(*b.host_end, b.clock, 9, McuTiming{30 * hal::kMicrosPerMilli, 50});
   const auto grid = room(20, 20);
   REQUIRE(client.upload(grid.view(), core::GridFrame{0.1F, core::Vec2{0.0F, 0.0F}}));
   REQUIRE(client.set_start(core::Pose2{core::Vec2{0.15F, 0.15F}, 0.0F}));
-  b.deaf = true;  // the goal waits unread: the client's first tries time out
+  b.deaf = true;  // the goal waits unread until a second copy of it is queued behind the first
+  const std::size_t goal_bytes = hl::encode_set_goal(0, {1850, 1850}).view().size();
   std::thread wake([&] {
-    std::this_thread::sleep_for(std::chrono::milliseconds(70));
+    for (int waited_ms = 0; waited_ms < 10'000; ++waited_ms) {
+      int queued = 0;
+      if (::ioctl(b.fds[0], FIONREAD, &queued) == 0 && static_cast<std::size_t>(queued) >= 2 * goal_bytes) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
     b.deaf = false;
   });
   const auto r = client.set_goal(core::Vec2{1.85F, 1.85F});
