@@ -47,6 +47,12 @@ if(FASTNAV_BUILD_TESTS)
   # Catch2's runner is third-party code that no test measures: unoptimised and uninstrumented
   # it compiles in a tenth of the time (18 s against 194 s in the ASan build, 34 s in Release).
   set_source_files_properties(tests/catch_main.cpp PROPERTIES COMPILE_OPTIONS "-O0;-g0;-fno-sanitize=all")
+  # Catch2's header, precompiled once for every test executable of the build (fastnav_add_tests:
+  # fastnav_precompile in cmake/FastnavModule.cmake), with the tests' own flags, instead of
+  # parsed again in each of the 90 test sources (about 0.7 s of CPU each, 30 % of their time).
+  add_library(fastnav_test_pch OBJECT tests/support/test_pch.cpp)
+  target_link_libraries(fastnav_test_pch PRIVATE Catch2::Catch2 fastnav_warnings)
+  fastnav_precompile(fastnav_test_pch HEADERS <catch2/catch.hpp>)
   # Every module's own test executables (fastnav_add_tests, the fuzzers' standalone replays):
   # what `ctest -L module` runs, without the tools the end-to-end tests start.
   add_custom_target(fastnav_module_tests)

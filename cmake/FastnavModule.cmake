@@ -3,6 +3,107 @@
 # what the module is, never how a library is put together.
 include_guard(GLOBAL)
 
+# Precompiled headers, a build-time speed-up only: the third-party headers that many sources
+# parse (Catch2 in every test source, nlohmann-json in the command-line tools' commands) are
+# parsed once per build. (Not CLI11: header-only, its cost is the code it compiles into every
+# source that includes it, which a precompiled header does not save.) A source gets a
+# precompiled header only when it includes one of its headers itself (or through a header of
+# its own folder), and it keeps its own #includes: with -DFASTNAV_PCH=OFF every source builds as
+# before. With GCC one precompiled header serves every target of the same build (REUSE_FROM:
+# same flags; the -D definitions that differ between the targets are not used by those
+# headers, and GCC's -Winvalid-pch, an error under fastnav_warnings' -Werror, says so if one
+# ever is); other compilers compare every -D, so there each target precompiles its own.
+option(FASTNAV_PCH "Precompile the third-party headers that many sources include (Catch2, nlohmann-json)" ON)
+
+# Whether <file> includes a header whose name matches <regex>, itself or through a quoted
+# #include found beside it or in <dirs> (one level down).
+function(_fastnav_includes_any out file regex depth)
+  set(${out} OFF PARENT_SCOPE)
+  file(STRINGS ${file} _lines REGEX "^[ \t]*#[ \t]*include")
+  get_filename_component(_here ${file} DIRECTORY)
+  foreach(_line IN LISTS _lines)
+    if(_line MATCHES "#[ \t]*include[ \t]*[<\"](${regex})[>\"]")
+      set(${out} ON PARENT_SCOPE)
+      return()
+    endif()
+    if(depth GREATER 0 AND _line MATCHES "#[ \t]*include[ \t]*\"([^\"]+)\"")
+      set(_name ${CMAKE_MATCH_1})
+      foreach(_dir IN LISTS _here ARGN)
+        if(EXISTS ${_dir}/${_name} AND NOT IS_DIRECTORY ${_dir}/${_name})
+          math(EXPR _next "${depth} - 1")
+          _fastnav_includes_any(_inner ${_dir}/${_name} "${regex}" ${_next} ${ARGN})
+          if(_inner)
+            set(${out} ON PARENT_SCOPE)
+            return()
+          endif()
+          break()
+        endif()
+      endforeach()
+    endif()
+  endforeach()
+endfunction()
+
+# fastnav_precompile(<target>
+#   HEADERS <headers...>                  e.g. <catch2/catch.hpp>
+#   [REUSE_FROM <pch target>]             GCC: that target's precompiled header (same headers)
+#   [MATCH <regex>])                      the sources that use it include a header matching
+#                                         <regex> (default: the HEADERS' names); the others
+#                                         skip it
+function(fastnav_precompile target)
+  cmake_parse_arguments(PARSE_ARGV 1 P "" "REUSE_FROM;MATCH" "HEADERS")
+  if(NOT FASTNAV_PCH)
+    return()
+  endif()
+  if(NOT P_MATCH)
+    set(P_MATCH "")
+    foreach(_h IN LISTS P_HEADERS)
+      string(REGEX REPLACE "^[<\"](.*)[>\"]$" "\\1" _h "${_h}")
+      string(REGEX REPLACE "([.+])" "\\\\\\1" _h "${_h}")
+      list(APPEND P_MATCH "${_h}")
+    endforeach()
+    list(JOIN P_MATCH "|" P_MATCH)
+  endif()
+  if(P_REUSE_FROM AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_precompile_headers(${target} REUSE_FROM ${P_REUSE_FROM})
+  else()
+    target_precompile_headers(${target} PRIVATE ${P_HEADERS})
+  endif()
+  get_target_property(_sources ${target} SOURCES)
+  get_target_property(_source_dir ${target} SOURCE_DIR)
+  get_target_property(_includes ${target} INCLUDE_DIRECTORIES)
+  set(_dirs "")
+  foreach(_dir IN LISTS _includes)
+    if(NOT _dir MATCHES "\\$<" AND IS_ABSOLUTE "${_dir}")
+      list(APPEND _dirs ${_dir})
+    endif()
+  endforeach()
+  set(_skip "")
+  foreach(_src IN LISTS _sources)
+    if(_src MATCHES "\\$<" OR NOT _src MATCHES "\\.(cpp|cc|cxx)$")
+      continue()
+    endif()
+    cmake_path(ABSOLUTE_PATH _src BASE_DIRECTORY ${_source_dir} OUTPUT_VARIABLE _path)
+    _fastnav_includes_any(_uses ${_path} "${P_MATCH}" 1 ${_dirs})
+    if(NOT _uses)
+      list(APPEND _skip ${_path})
+    endif()
+  endforeach()
+  set(_used 0)
+  foreach(_src IN LISTS _sources)
+    if(_src MATCHES "\\.(cpp|cc|cxx)$")
+      math(EXPR _used "${_used} + 1")
+    endif()
+  endforeach()
+  list(LENGTH _skip _skipped)
+  if(NOT P_REUSE_FROM AND _skipped EQUAL _used)
+    # CMake makes a precompiled header only for a target with a source that uses it.
+    message(FATAL_ERROR "fastnav_precompile(${target}): no source of it includes ${P_HEADERS}")
+  endif()
+  if(_skip)
+    set_source_files_properties(${_skip} TARGET_DIRECTORY ${target} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+  endif()
+endfunction()
+
 # fastnav_add_module(<name>               target fastnav_<name>, alias fastnav::<name>
 #   [SOURCES <files...>]                   none: a header-only (INTERFACE) module
 #   [DEPENDS <targets...>]                 public: its headers include theirs
@@ -82,6 +183,7 @@ function(fastnav_add_tests exe)
     target_link_options(${exe} PRIVATE
       "LINKER:--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free,--wrap=aligned_alloc,--wrap=posix_memalign")
   endif()
+  fastnav_precompile(${exe} HEADERS <catch2/catch.hpp> REUSE_FROM fastnav_test_pch)
   add_dependencies(fastnav_module_tests ${exe})
   set(_properties LABELS module)
   if(T_TIMEOUT)

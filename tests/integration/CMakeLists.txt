@@ -82,6 +82,7 @@ find_package(nlohmann_json 3 REQUIRED)
 add_executable(socketcan_vm_tests test_socketcan_vm.cpp ${PROJECT_SOURCE_DIR}/hal/posix/tests/test_socketcan_host.cpp)
 target_link_libraries(socketcan_vm_tests PRIVATE
   fastnav_test_main fastnav::bridge fastnav::posix nlohmann_json::nlohmann_json fastnav_warnings)
+fastnav_precompile(socketcan_vm_tests HEADERS <catch2/catch.hpp> REUSE_FROM fastnav_test_pch)
 if(NOT CMAKE_BUILD_TYPE MATCHES "[Ss]an$")  # sanitizer builds: too slow under an emulated CPU
   add_test(NAME "vm: SocketCAN and the bridge on a real kernel (qemu, Debian's kernel, vcan)"
     COMMAND ${CMAKE_COMMAND} -E env FASTNAV_VM_NO_BUILD=1
