@@ -3,17 +3,17 @@
 # what the module is, never how a library is put together.
 include_guard(GLOBAL)
 
-# Precompiled headers, a build-time speed-up only: the third-party headers that many sources
-# parse (Catch2 in every test source, nlohmann-json in the command-line tools' commands) are
-# parsed once per build. (Not CLI11: header-only, its cost is the code it compiles into every
-# source that includes it, which a precompiled header does not save.) A source gets a
-# precompiled header only when it includes one of its headers itself (or through a header of
-# its own folder), and it keeps its own #includes: with -DFASTNAV_PCH=OFF every source builds as
-# before. With GCC one precompiled header serves every target of the same build (REUSE_FROM:
-# same flags; the -D definitions that differ between the targets are not used by those
-# headers, and GCC's -Winvalid-pch, an error under fastnav_warnings' -Werror, says so if one
-# ever is); other compilers compare every -D, so there each target precompiles its own.
-option(FASTNAV_PCH "Precompile the third-party headers that many sources include (Catch2, nlohmann-json)" ON)
+# Precompiled headers, a build-time speed-up only: Catch2's header, parsed by every test source,
+# is parsed once per build (not CLI11 or nlohmann-json: CLI11's cost, header-only, is the code it
+# compiles into every source that includes it, which a precompiled header does not save, and
+# a precompiled nlohmann-json saved 0.8 s in each of its 12 sources and cost 2.5 s to make). A
+# source gets a precompiled header only when it includes one of its headers itself (or through
+# a header of its own folder), and it keeps its own #includes: with -DFASTNAV_PCH=OFF every
+# source builds as before. With GCC one precompiled header serves every target of the same
+# build (REUSE_FROM: same flags; the -D definitions that differ between the targets are not
+# used by that header, and GCC's -Winvalid-pch, an error under fastnav_warnings' -Werror, says
+# so if one ever is); other compilers compare every -D, so there each target precompiles its own.
+option(FASTNAV_PCH "Precompile Catch2's header once for every test source" ON)
 
 # Whether <file> includes a header whose name matches <regex>, itself or through a quoted
 # #include found beside it or in <dirs> (one level down).

@@ -26,7 +26,6 @@ fastnav_add_module(cli
   PRIVATE_DEPENDS fastnav::host_link fastnav::maps fastnav::peers fastnav::navigator fastnav::nav_host fastnav::scenarios fastnav::render fastnav::offline
     CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(fastnav_cli PRIVATE FASTNAV_DEFAULT_DATA_DIR="${FASTNAV_SHARED_DIR}/movingai")
-fastnav_precompile(fastnav_cli HEADERS <nlohmann/json.hpp> REUSE_FROM fastnav_cli_robot)
 
 # fastnav mcu's client against the board's own host-link service, over a real socket pair.
 fastnav_add_tests(mcu_client_tests PREFIX "mcu: " TIMEOUT 60

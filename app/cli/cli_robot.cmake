@@ -27,10 +27,4 @@ function(fastnav_add_cli_robot)
     PRIVATE_INCLUDES ${_dir}/src
     DEPENDS fastnav::core fastnav::hal CLI11::CLI11
     PRIVATE_DEPENDS ${arg_MAPS} fastnav::navigator fastnav::nav_host nlohmann_json::nlohmann_json)
-  # nlohmann-json, precompiled once for the sources that include it (fastnav::cli reuses it):
-  # its cost is all parsing (1.8 s a source here). CLI11 is not: header-only, it compiles its
-  # validators and their functions into every source that includes it (6 s of a source's 7-10 s),
-  # which a precompiled header does not save, and it made the sources that include only json
-  # 4 s slower each.
-  fastnav_precompile(fastnav_cli_robot HEADERS <nlohmann/json.hpp>)
 endfunction()
