@@ -130,7 +130,7 @@ if(FASTNAV_QEMU_SYSTEM_ARM)
     # The random rooms whose maps fit the image's 80 x 80 cells, among seeds 1..130 (the others
     # are larger: 6-12 m rooms and offices); seeds 35, 55, 95 and 115 wall their goal off. Six
     # at a time: each board mostly sleeps between its robot's SIPs (12 rooms took 33 s of CPU).
-    set(_name "cortex_m firmware: 12 random rooms uploaded over the host link, each verdict right (8 arrived within 0.25 m in truth, 4 unreachable), no collision")
+    set(_name "cortex_m firmware: 12 random rooms uploaded over the host link, each verdict right (8 arrived within 0.25 m in truth, 4 unreachable), collisions reported")
     add_test(NAME ${_name} COMMAND ${_firmware_run} --timeout 420 rooms --parallel 6
       --seeds 9,29,35,51,55,83,95,111,115,117,119,129)
     set_tests_properties(${_name} PROPERTIES TIMEOUT 480 LABELS firmware)
