@@ -22,7 +22,7 @@ rooms       for each seed, `fastnav scenario random --seed N` writes the room's 
             robot reach is `arrived` within 0.25 m in truth, any other is `unreachable` (issue
             13's bar for the rooms). Collisions in the ground truth are reported per room, not
             failed on: the boards run in real time beside each other, and a room's run is not
-            the same twice (seed 51 grazed a wall once in four runs). K rooms run at once.
+            the same twice (seed 51 grazed a wall once in five runs). K rooms run at once.
 
 After the paper room, `fastnav mcu health` reads the board's figures: its cycle count must be
 the status's, and its stack high-water mark (the startup paints the stack) at most 90 % of the
