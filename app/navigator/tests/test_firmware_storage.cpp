@@ -122,8 +122,20 @@ struct Outcome {
   nav::NavState end = nav::NavState::idle;
   float goal_error_m = 0.0F;
   std::uint32_t replans = 0;
+  std::uint64_t collisions = 0;  ///< contact episodes in the simulator's truth
   std::string log;
 };
+
+/// The set-up of a run of `scenario` on its known map (`known`, its view, must outlive it).
+nav::NavigatorSetup setup_for(const scenarios::Scenario& scenario, const core::GridView& known, const nav::Profile& profile) {
+  nav::NavigatorSetup setup;
+  setup.known_map = &known;
+  setup.frame = scenario.frame;
+  setup.start = scenario.start;
+  setup.goal = scenario.goal;
+  setup.profile = profile;
+  return setup;
+}
 
 /// One run of `scenario` on `storage` with the firmware's profile (sonar noise `seed`).
 Outcome drive(nav::NavigatorStorageBase& storage, const scenarios::Scenario& scenario, std::uint64_t seed) {
@@ -137,18 +149,14 @@ Outcome drive(nav::NavigatorStorageBase& storage, const scenarios::Scenario& sce
   Outcome out;
   nav_host::RunRecorder recorder([&out](const std::string& line) { out.log += line + "\n"; });
   nav::Navigator navigator(base, storage, clock);
-  nav::NavigatorSetup setup;
   const core::GridView known = scenario.known->view();
-  setup.known_map = &known;
-  setup.frame = scenario.frame;
-  setup.start = scenario.start;
-  setup.goal = scenario.goal;
-  setup.profile = cortex_m::firmware_profile();
+  nav::NavigatorSetup setup = setup_for(scenario, known, cortex_m::firmware_profile());
   setup.observer = &recorder;
   REQUIRE(navigator.start(setup) == nav::StartError::none);
   out.end = navigator.run();
   out.goal_error_m = (base.model().true_pose().position - scenario.goal).norm();
   out.replans = navigator.report().replans;
+  out.collisions = base.model().contact_episodes();
   return out;
 }
 
@@ -178,13 +186,8 @@ TEST_CASE("navigator: the firmware's storage: compact parts, no D* Lite, a profi
   REQUIRE(base.connect(0) == hal::BaseStatus::ok);
   const test::SteadyClock clock;
   nav::Navigator navigator(base, *storage, clock);
-  nav::NavigatorSetup setup;
   const core::GridView known = room.known->view();
-  setup.known_map = &known;
-  setup.frame = room.frame;
-  setup.start = room.start;
-  setup.goal = room.goal;
-  setup.profile = nav::Profile{};  // the default asks for D* Lite
+  nav::NavigatorSetup setup = setup_for(room, known, nav::Profile{});  // the default asks for D* Lite
   CHECK(navigator.start(setup) == nav::StartError::no_incremental_planner);
   CHECK(navigator.state() == nav::NavState::idle);
   setup.profile = cortex_m::firmware_profile();
@@ -206,6 +209,7 @@ TEST_CASE("navigator: the firmware's storage drives the paper room to D; its pla
       INFO(firmware.log);
       CHECK(firmware.end == nav::NavState::arrived);
       CHECK(firmware.goal_error_m < 0.25F);
+      CHECK(firmware.collisions == 0);
     }
   }
   std::printf("firmware storage, paper room: %u plans, open list <= %zu slots (of %zu), path <= %u cells (of %u), "
@@ -226,7 +230,8 @@ TEST_CASE("navigator: the firmware's storage on the random scenarios that fit it
   const auto probe = std::make_unique<ProbeStorage>();
   const auto storage = std::make_unique<FirmwareStorage>();
   int runs = 0, arrived = 0;
-  for (std::uint64_t seed = 1; seed <= 60; ++seed) {
+  // Seeds 1..130: the 12 rooms the board drives on QEMU (targets/cortex_m/CMakeLists.txt).
+  for (std::uint64_t seed = 1; seed <= 130; ++seed) {
     scenarios::ScenarioOrError s = scenarios::make_scenario("random", 0, seed, body());
     REQUIRE(s.ok());
     const scenarios::Scenario& sc = *s.scenario;
@@ -235,7 +240,11 @@ TEST_CASE("navigator: the firmware's storage on the random scenarios that fit it
     const nav::NavState end = drive(*probe, sc, 1).end;
     INFO("random scenario " << seed);
     CHECK((end == nav::NavState::arrived) == sc.goal_reachable_in_truth);  // arrives where it can
-    CHECK((drive(*storage, sc, 1).end == nav::NavState::arrived) == sc.goal_reachable_in_truth);  // its own lists too
+    const Outcome firmware = drive(*storage, sc, 1);  // its own lists too
+    CHECK((firmware.end == nav::NavState::arrived) == sc.goal_reachable_in_truth);
+    std::printf("firmware storage, random scenario %llu: %s, %llu collisions\n", static_cast<unsigned long long>(seed),
+                nav::to_string(firmware.end), static_cast<unsigned long long>(firmware.collisions));
+    CHECK(firmware.collisions == 0);
     arrived += end == nav::NavState::arrived ? 1 : 0;
   }
   std::printf("firmware storage, %d random scenarios that fit (%d arrived): %u plans, open list <= %zu slots (of %zu), "

@@ -23,7 +23,8 @@ inline constexpr std::int32_t kFirmwareMapSide = 80;
 /// is nav::StorageCapacities' comment; the sizes below are measured on the host
 /// (app/navigator/tests/test_firmware_storage.cpp runs this storage on the paper room).
 struct FirmwareCapacities : nav::StorageCapacities<kFirmwareMapSide> {
-  /// Open cells at once: the paper room's plans peak at 224 (random rooms that fit: 320).
+  /// Open cells at once: the paper room's plans peak at 224 (the 12 random rooms
+  /// that fit, seeds 1..130: 384).
   static constexpr std::size_t open_slots = 512;
   /// One sensing's occupancy changes (16 sonars): the paper room's first sensings list up to
   /// about 900, later ones fewer; more overflow, and the costmap re-reads the map (O(cells)).
