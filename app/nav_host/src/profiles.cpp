@@ -109,6 +109,9 @@ const std::map<std::string, Setter>& setters() {
       {"collision_monitor", flag(&Profile::collision_monitor)},
       {"band_speed_mps", real(&Profile::band_speed_mps, 0.0, 2.2)},
       {"monitor_margin_m", real(&Profile::monitor_margin_m, 0.0, 1.0)},
+      {"monitor_creep_mps", real(&Profile::monitor_creep_mps, 0.0, 0.5)},
+      {"monitor_stop_margin_m", real(&Profile::monitor_stop_margin_m, 0.0, 1.0)},
+      {"monitor_creep_after_s", real(&Profile::monitor_creep_after_s, 0.0, 60.0)},
       {"monitor_echoes", flag(&Profile::monitor_echoes)},
       {"monitor_echo_age_s", real(&Profile::monitor_echo_age_s, 0.0, 5.0)},
       {"monitor_echo_arc_deg", real(&Profile::monitor_echo_arc_deg, 0.0, 45.0)},
@@ -176,6 +179,8 @@ std::optional<nav::Profile> named_profile(const std::string& name) {
     p.localization = false;  // the paper's robot drove on its odometry
     p.goal_tolerance_m = 0.10F;
     p.no_echo_miss = p.sonar_model.miss;  // silence clears as an echo's way: the rows as measured
+    p.alternate_look_rounds = false;      // the rows as measured
+    p.inscribed_margin_m = 0.05F;
     return p;
   }
   if (name == "m2") {
@@ -188,6 +193,8 @@ std::optional<nav::Profile> named_profile(const std::string& name) {
     p.localization = false;  // the paper's robot drove on its odometry
     p.goal_tolerance_m = 0.10F;
     p.no_echo_miss = p.sonar_model.miss;  // silence clears as an echo's way: the rows as measured
+    p.alternate_look_rounds = false;      // the rows as measured
+    p.inscribed_margin_m = 0.05F;
     return p;
   }
   return std::nullopt;

@@ -52,8 +52,9 @@ EchoArcs recent_echoes(const Cycle& cycle) {
 
 }  // namespace
 
-Motion monitored(const Cycle& cycle, float v, float w) {
+Motion monitored(const Cycle& cycle, float v, float w, bool may_creep, bool* held) {
   const Profile& p = cycle.profile;
+  if (held != nullptr) *held = false;
   if (!p.collision_monitor) return {v, w};
   core::SweptDiscParams params = core::SweptDiscParams::for_body(cycle.robot.body);
   params.margin_m = p.monitor_margin_m;
@@ -64,10 +65,11 @@ Motion monitored(const Cycle& cycle, float v, float w) {
   const float v_now = 0.5F * (state.left_wheel_mps + state.right_wheel_mps);
   const float v_check = std::fabs(v_now) > std::fabs(v) ? v_now : v;
   const EchoArcs echoes = p.monitor_echoes ? recent_echoes(cycle) : EchoArcs{};
-  auto free_with = [&](float turn) {
-    return std::min(core::free_travel_m(cycle.costmap, cycle.frame, cycle.pose, v_check, turn, params),
+  auto free_within = [&](float turn, const core::SweptDiscParams& zone) {
+    return std::min(core::free_travel_m(cycle.costmap, cycle.frame, cycle.pose, v_check, turn, zone),
                     core::free_travel_among_m(echoes.span(), v_check, turn, params));
   };
+  auto free_with = [&](float turn) { return free_within(turn, params); };
   Motion out{v, w};
   float free = free_with(w);
   // Braking from the present speed needs this much room: if the wanted turn leaves less, keep
@@ -84,6 +86,12 @@ Motion monitored(const Cycle& cycle, float v, float w) {
     }
   }
   float cap = core::stoppable_speed(free, params);
+  if (held != nullptr) *held = std::fabs(v) > kHeldSpeedMps && cap <= kHeldSpeedMps;
+  if (may_creep && cap < p.monitor_creep_mps && p.monitor_stop_margin_m < params.margin_m) {
+    core::SweptDiscParams stop_zone = params;
+    stop_zone.margin_m = p.monitor_stop_margin_m;
+    cap = std::max(cap, std::min(p.monitor_creep_mps, core::stoppable_speed(free_within(out.w_radps, stop_zone), stop_zone)));
+  }
   if (p.band_speed_mps > 0.0F) {
     const core::CellXY at = cycle.frame.cell_of(cycle.pose.position);
     // The band's level or above: in the band, the inscribed zone, unknown or as costly terrain.

@@ -98,6 +98,7 @@ StartError Navigator::start(const NavigatorSetup& setup) {
   first_stamp_ = last_stamp_ = -1;
   trail_.reset(storage_.trail);
   progress_.start(0);
+  monitor_held_since_ = -1;
   no_path_recovered_ = false;
   closer_look_.reset();
   recovery_.reset();
@@ -235,6 +236,7 @@ bool Navigator::look_closer(core::CellXY start) {
 
 void Navigator::start_recovery(RecoveryKind kind) {
   ++report_.recoveries;
+  monitor_held_since_ = -1;
   const int since_progress = progress_.recovered();
   if (since_progress > setup_.profile.max_recoveries) {
     EndReason why;
@@ -305,7 +307,13 @@ void Navigator::follow() {
     return;
   }
   const detail::Command limited = control_->limit(wanted, state_, now(), distance_to_goal());
-  command(detail::monitored(cycle(), limited.v_mps, limited.w_radps));
+  const bool wedged = monitor_held_since_ >= 0 &&
+                      now() - monitor_held_since_ >= static_cast<hal::Micros>(p.monitor_creep_after_s * 1e6F);
+  bool held = false;
+  const detail::Motion out = detail::monitored(cycle(), limited.v_mps, limited.w_radps, wedged, &held);
+  if (!held) monitor_held_since_ = -1;
+  else if (monitor_held_since_ < 0) monitor_held_since_ = now();
+  command(out);
 }
 
 NavState Navigator::step() {

@@ -120,7 +120,7 @@ TEST_CASE("navigator: localization tracks the 100 m office at typical realism (1
   CHECK(dead.max_pose_error_m > 1.0F);
 }
 
-TEST_CASE("navigator: with the opt-in keys, a box a closer look forgets does not drag the pose, nor look-rounds the heading (random 315, 5 at typical)") {
+TEST_CASE("navigator: a box a closer look forgets does not drag the pose, nor look-rounds the heading (random 315, 5 at typical)") {
   // Seed 315: an unknown box fills the doorway to the goal. Each closer look forgets the box's
   // marks; its echoes, scored against the door's posts, dragged the pose 0.36 m off. Seed 5:
   // boxed in among unknown boxes, ten look-rounds in one place turned the heading 20 degrees.
@@ -128,10 +128,7 @@ TEST_CASE("navigator: with the opt-in keys, a box a closer look forgets does not
   host_sim::SimulatedBaseOptions options;
   const scenarios::Scenario s = scenarios::random_scenario(seed, options.model.robot.body);
   REQUIRE_FALSE(s.goal_reachable_in_truth);
-  const Outcome o = run(s, s.start, "typical", true, seed, [](nav::Profile& p) {
-    p.alternate_look_rounds = true;
-    p.localizer_skips_doubt_zones = true;
-  });
+  const Outcome o = run(s, s.start, "typical", true, seed);  // the default profile: both keys on
   INFO("seed " << seed);
   CHECK(o.state == nav::NavState::unreachable);
   CHECK(o.collisions == 0);

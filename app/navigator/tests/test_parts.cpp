@@ -373,8 +373,30 @@ TEST_CASE("parts: the collision monitor stops for an echo the map has not marked
   CHECK(heard_driving == Approx(heard_now_nearer).margin(0.01F));
 }
 
+TEST_CASE("parts: inside its margin the collision monitor lets a robot it has held still creep, and stops it at the stop margin") {
+  World w;
+  w.wall_x(23);  // a wall whose cells' squares start at x = 2.3 m
+  // 0.275 m from the wall's squares, inside the 0.28 m margin, heading 0.1 rad towards it.
+  w.pose = core::Pose2{core::Vec2{2.3F - 0.275F, 2.0F}, 0.5F * core::kPi - 0.1F};
+  // Not yet held still for monitor_creep_after_s: stopped inside the margin.
+  CHECK(nav::detail::monitored(w.cycle(), 0.3F, 0.0F).v_mps == 0.0F);
+  const float creeping = nav::detail::monitored(w.cycle(), 0.3F, 0.0F, true).v_mps;
+  CHECK(creeping > 0.0F);
+  CHECK(creeping <= w.profile.monitor_creep_mps);
+  w.profile.monitor_creep_mps = 0.0F;  // no creeping
+  CHECK(nav::detail::monitored(w.cycle(), 0.3F, 0.0F, true).v_mps == 0.0F);
+  w.profile.monitor_creep_mps = 0.05F;
+  // At the stop margin, heading at the wall: stopped.
+  w.pose = core::Pose2{core::Vec2{2.3F - 0.25F - w.profile.monitor_stop_margin_m, 2.0F}, 0.0F};
+  CHECK(nav::detail::monitored(w.cycle(), 0.3F, 0.0F, true).v_mps == 0.0F);
+  // Along the wall, moving away from nothing: full speed.
+  w.pose.heading = 0.5F * core::kPi;
+  CHECK(nav::detail::monitored(w.cycle(), 0.3F, 0.0F).v_mps == Approx(0.3F).margin(0.06F));
+}
+
 TEST_CASE("parts: look-rounds turn left, or left and right by turns (alternate_look_rounds), from the left in each run") {
   World w;
+  w.profile.alternate_look_rounds = false;
   nav::detail::Recovery always_left;
   for (int i = 0; i < 3; ++i) {
     always_left.begin(nav::detail::RecoveryKind::no_path, w.cycle(), 0.0F);

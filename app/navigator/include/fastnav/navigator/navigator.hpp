@@ -139,6 +139,7 @@ class Navigator {
   hal::Micros first_stamp_ = -1, last_stamp_ = -1, last_plan_us_ = 0;
   hal::Micros last_ok_poll_ = 0;   ///< on clock_
   detail::Progress progress_;
+  hal::Micros monitor_held_since_ = -1;  ///< since when the monitor has stood the robot still (-1: it has not)
   detail::Recovery recovery_;
   bool no_path_recovered_ = false;
   NavState ending_ = NavState::idle;  ///< a terminal state waiting for the robot to stop

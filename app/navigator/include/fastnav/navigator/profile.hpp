@@ -45,10 +45,14 @@ struct Profile {
   // --- planning ---
   /// The costmap's radii follow the robot's own radius (its model's RobotRadius): inscribed =
   /// radius + inscribed_margin_m, inflation = radius + inflation_margin_m. For the 2DX's
-  /// 0.25 m: 0.30 and 0.60 m; measured over random seeds 1-200 these cut contacts from 17 to 1
-  /// against 0.25/0.45 (the margin covers what a sonar cone cannot place exactly), at the price
-  /// of a few narrow ways given up.
-  float inscribed_margin_m = 0.05F;
+  /// 0.25 m: 0.32 and 0.60 m (the margin covers what a sonar cone cannot place exactly; 0.25
+  /// and 0.45 had 17 contacts over random seeds 1-200 against 1 at 0.30). The radius is to cell
+  /// centres: at 0.30 a centre one cell off an axis (0.316 m from a lethal centre) is only
+  /// 0.255 m from that cell's square, inside the collision monitor's margin, and paths through
+  /// such cells stood the robot still (issue 15: random seeds 742, 1113); at 0.32 the nearest
+  /// centre a path may take is 0.29 m from a square. Over random seeds 1..1200 at typical and
+  /// 1001..2000 at ideal: 0 wrong answers and 7 contacts, against 2 and 9 at 0.30.
+  float inscribed_margin_m = 0.07F;
   float inflation_margin_m = 0.35F;
   /// The cost band's level, and radii set outright (`inscribed_radius_m`, `inflation_radius_m`;
   /// 0: follow the robot's radius and the margins above).
@@ -88,9 +92,10 @@ struct Profile {
   /// At the start of a run the robot turns on the spot until it faces its path within this,
   /// so the front sonars sweep the way before it drives (60: the follower's usual threshold).
   float start_align_deg = 15.0F;
-  /// Arrived when the belief is this near the goal. 0.07 with localization: at typical
-  /// realism the truth then ends within 0.14 m of the goal on random seeds 1..400 (0.17 at 0.10).
-  float goal_tolerance_m = 0.07F;
+  /// Arrived when the belief is this near the goal. With localization at typical realism over
+  /// random seeds 1..400 the truth then ends within 0.14 m of the goal (0.165 at 0.07, where
+  /// a run ending with a 0.1 m pose error along a room no wall bounds near adds the two).
+  float goal_tolerance_m = 0.04F;
   // --- action limiters (ARIA's ArActionLimiterForwards and ArActionAvoidFront) ---
   bool action_limiters = true;
   /// ArActionAvoidFront as well: a reflex that turns away from anything within 450 mm in a
@@ -102,6 +107,16 @@ struct Profile {
   /// see a corner the arc swings into or an obstacle beside the robot; the costmap remembers them.
   bool collision_monitor = true;
   float monitor_margin_m = 0.03F;  ///< kept between the disc and a lethal cell
+  /// Once the monitor has held the robot still (for `monitor_creep_after_s`, from the next
+  /// cycle at 0) inside monitor_margin_m, it lets it creep at up to `monitor_creep_mps` until
+  /// `monitor_stop_margin_m` of the costmap's cells, for as long as the margin alone would hold
+  /// it (the echoes keep the full margin): the planner keeps centres 0.30 m from a lethal
+  /// cell's centre, a cell off an axis is 0.255 m from its square, and a path there stood the
+  /// robot still until it gave the goal up (random seeds 1113, 1866 at ideal). At ideal over
+  /// seeds 1001..2000: 5 contacts with a 0.015 m stop margin, 11 with 0.005. 0: no creeping.
+  float monitor_creep_mps = 0.05F;
+  float monitor_stop_margin_m = 0.02F;
+  float monitor_creep_after_s = 0.0F;
   /// The monitor also sweeps the disc among the sonars' echoes of the last
   /// `monitor_echo_age_s` (in the robot's frame, moved back by the present motion for their
   /// age): what is heard now is there whatever the pose estimate's error and whether or not
@@ -116,13 +131,12 @@ struct Profile {
   /// Look-rounds turn left and right by turns instead of always left: a wheel track that is
   /// not the nominal one turns the odometry's heading by a fixed fraction of every turn (3.6
   /// degrees a full turn at 1 %, which the sonars seldom correct) and turns both ways cancel
-  /// it. Off by default: on, random seed 1113 (ideal realism) is given up as unreachable.
-  bool alternate_look_rounds = false;
+  /// it (random seed 5 at typical: 0.19 m of pose error without).
+  bool alternate_look_rounds = true;
   /// The localizer does not score echoes ending in a closer look's doubt zones (away from known
   /// obstacles): the look forgot the marks of an obstacle that is still there, whose echoes
-  /// drag the pose (random seed 315 at typical: 0.36 m). Off by default: on, seed 1113 (ideal)
-  /// is given up as unreachable.
-  bool localizer_skips_doubt_zones = false;
+  /// drag the pose (random seed 315 at typical: 0.36 m without).
+  bool localizer_skips_doubt_zones = true;
   /// The speed cap while the robot's centre is in an obstacle's inflation band, or on a cell at
   /// least as costly (the inscribed zone, unknown, costly terrain) (0: none): near
   /// walls, doorways and sensed boxes, where a box's face met at a slant stays silent until the
