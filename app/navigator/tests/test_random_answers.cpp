@@ -8,6 +8,10 @@
 //   door frames' echoes no longer closed them, the robot tried them without end (boxed in, or
 //   a time-out), so a place the robot could not pass is now marked, and a recovery's own
 //   time no longer counts against the next path's progress.
+// - 1113, 1803, 1866 (with look-rounds both ways and the localizer skipping doubt zones): a
+//   path through a cell the planner admitted but the collision monitor's margin refused stood
+//   the robot still until it gave up; the planner's inscribed radius now leaves such cells out,
+//   and a robot the monitor holds still may creep to its stop margin.
 #include <catch2/catch.hpp>
 
 #include <memory>
@@ -64,7 +68,7 @@ Outcome run_random(std::uint64_t seed) {
 }  // namespace
 
 TEST_CASE("navigator: random rooms whose goal is reachable in the truth are arrived at (issue 15's wrong answers)") {
-  const std::uint64_t seed = GENERATE(as<std::uint64_t>{}, 1594, 1838, 973, 1276, 551, 1113, 1523);
+  const std::uint64_t seed = GENERATE(as<std::uint64_t>{}, 1594, 1838, 973, 1276, 551, 1113, 1523, 1803, 1866);
   host_sim::SimulatedBaseOptions options;
   const scenarios::Scenario s = scenarios::random_scenario(seed, options.model.robot.body);
   REQUIRE(s.goal_reachable_in_truth);
