@@ -14,6 +14,7 @@ namespace fastnav::nav::detail {
 /// creeping or not. O(arc samples x window cells); allocates nothing.
 Motion monitored(const Cycle& cycle, float v, float w, bool may_creep = false, bool* held = nullptr);
 
+/// A wanted speed the monitor caps below this is one it holds still.
 inline constexpr float kHeldSpeedMps = 0.01F;
 
 }  // namespace fastnav::nav::detail

@@ -389,7 +389,7 @@ TEST_CASE("parts: inside its margin the collision monitor lets a robot it has he
   // At the stop margin, heading at the wall: stopped.
   w.pose = core::Pose2{core::Vec2{2.3F - 0.25F - w.profile.monitor_stop_margin_m, 2.0F}, 0.0F};
   CHECK(nav::detail::monitored(w.cycle(), 0.3F, 0.0F, true).v_mps == 0.0F);
-  // Along the wall, moving away from nothing: full speed.
+  // Along the wall, its clearance not falling: the speed wanted.
   w.pose.heading = 0.5F * core::kPi;
   CHECK(nav::detail::monitored(w.cycle(), 0.3F, 0.0F).v_mps == Approx(0.3F).margin(0.06F));
 }

@@ -110,10 +110,11 @@ struct Profile {
   /// Once the monitor has held the robot still (for `monitor_creep_after_s`, from the next
   /// cycle at 0) inside monitor_margin_m, it lets it creep at up to `monitor_creep_mps` until
   /// `monitor_stop_margin_m` of the costmap's cells, for as long as the margin alone would hold
-  /// it (the echoes keep the full margin): the planner keeps centres 0.30 m from a lethal
-  /// cell's centre, a cell off an axis is 0.255 m from its square, and a path there stood the
-  /// robot still until it gave the goal up (random seeds 1113, 1866 at ideal). At ideal over
-  /// seeds 1001..2000: 5 contacts with a 0.015 m stop margin, 11 with 0.005. 0: no creeping.
+  /// it (the echoes keep the full margin). The inscribed radius keeps a path's cells outside
+  /// the margin, but the follower's arcs between them can still enter it, and a robot held
+  /// there gave its goal up (random seed 1113 at ideal, with creeping off). Measured with the
+  /// 0.30 m inscribed radius: 16 contacts over seeds 401..800 at typical with a 0.015 m stop
+  /// margin against 5 at 0.02 (nearer, any turn touches). 0: no creeping.
   float monitor_creep_mps = 0.05F;
   float monitor_stop_margin_m = 0.02F;
   float monitor_creep_after_s = 0.0F;
