@@ -490,6 +490,7 @@ struct JumpPointBase::Search {
   // ---- jumps: each returns the jump point or kNone, its distance in steps, and sets `through`
   // when it went on through a level boundary (so that its cells may have several levels) ----
   // Straight along direction `dir` (index offset d) with side offsets `s` and -s, cell by cell.
+  template <bool U>
   std::uint32_t jump_straight_cells(std::uint32_t c, int dir, std::int32_t d, std::int32_t s, std::uint32_t& steps,
                                     bool& through) noexcept {
     const auto us = static_cast<std::uint32_t>(s);  // modular: n - us steps back
@@ -499,7 +500,7 @@ struct JumpPointBase::Search {
       if (!passable(n)) return kNone;
       ++k;
       bool stop = n == goal;
-      if (!stop && boundary(n)) {
+      if (!U && !stop && boundary(n)) {
         stop = stops_at(n, dir);
         through = through || !stop;
       } else if (!stop) {
@@ -539,7 +540,9 @@ struct JumpPointBase::Search {
   // neighbour where the cell is not a level boundary, a level boundary in the stop plane, or the
   // goal), or -1 when the line is blocked first; `through` is set when a level boundary was gone
   // past. goal_pos: the goal's position on this line (else any value below -64).
-  template <bool Track, class Lines>
+  // U: the map has no level boundary (JumpPointBase::boundary_blocks_ is 0), so no boundary
+  // or stop plane is read.
+  template <bool Track, bool U, class Lines>
   [[gnu::always_inline]] static inline std::int64_t scan_forward(Lines lines, std::int64_t q, std::int64_t goal_pos,
                                                                  bool& through) noexcept {
     constexpr std::uint64_t kValid = (std::uint64_t{1} << 62) - 1;
@@ -549,7 +552,7 @@ struct JumpPointBase::Search {
       // bit j: position q + j. Forced: a side cell open where the one before it is blocked.
       const std::uint64_t forced = ((up >> 1) & ~up) | ((dn >> 1) & ~dn);
       const std::uint64_t blocked = ~(mid >> 1);
-      const std::uint64_t bnd = lines.bnd(q);
+      const std::uint64_t bnd = U ? 0 : lines.bnd(q);
       std::uint64_t stop = forced;
       if (bnd != 0) stop = (forced & ~bnd) | lines.stop(q);  // no level boundary: no stop plane to read
       const std::int64_t gj = goal_pos - q;
@@ -565,7 +568,7 @@ struct JumpPointBase::Search {
       q += 62;
     }
   }
-  template <bool Track, class Lines>
+  template <bool Track, bool U, class Lines>
   [[gnu::always_inline]] static inline std::int64_t scan_backward(Lines lines, std::int64_t q, std::int64_t goal_pos,
                                                                   bool& through) noexcept {
     constexpr std::uint64_t kValid = ((std::uint64_t{1} << 63) - 1) & ~std::uint64_t{1};  // bits 1..62
@@ -574,7 +577,7 @@ struct JumpPointBase::Search {
       const std::uint64_t up = lines.pass(-1, r), mid = lines.pass(0, r), dn = lines.pass(1, r);
       const std::uint64_t forced = (up & ~(up >> 1)) | (dn & ~(dn >> 1));
       const std::uint64_t blocked = ~mid;
-      const std::uint64_t bnd = lines.bnd(r);
+      const std::uint64_t bnd = U ? 0 : lines.bnd(r);
       std::uint64_t stop = forced;
       if (bnd != 0) stop = (forced & ~bnd) | lines.stop(r);
       const std::int64_t gj = goal_pos - r;
@@ -591,36 +594,38 @@ struct JumpPointBase::Search {
     }
   }
   // Track: set `through` (the jumps whose cost is summed); the diagonal's sub-scans need not.
-  template <bool Track>
+  template <bool Track, bool U>
   std::uint32_t jump_horizontal(std::uint32_t x, std::int32_t dx, std::uint32_t& steps, bool& through) noexcept {
     const auto first = static_cast<std::uint32_t>(static_cast<std::int32_t>(x) + dx);  // blocked: the scan's first bit
     const Rows lines{*this, plane(dx > 0 ? 3 : 2)};
     const std::int64_t at =
-        dx > 0 ? scan_forward<Track>(lines, first, goal, through) : scan_backward<Track>(lines, first, goal, through);
+        dx > 0 ? scan_forward<Track, U>(lines, first, goal, through) : scan_backward<Track, U>(lines, first, goal, through);
     if (at < 0) return kNone;
     const auto cell = static_cast<std::uint32_t>(at);
     steps = dx > 0 ? cell - x : x - cell;
     return cell;
   }
   // x is at padded column `col`, row `row`.
-  template <bool Track>
+  template <bool Track, bool U>
   std::uint32_t jump_vertical(std::uint32_t x, std::int32_t col, std::int32_t row, std::int32_t dy,
                               std::uint32_t& steps, bool& through) noexcept {
     const int dir = dy > 0 ? 1 : 0;
-    if (!columns_ready) return jump_straight_cells(x, dir, dy * stride, 1, steps, through);
+    if (!columns_ready) return jump_straight_cells<U>(x, dir, dy * stride, 1, steps, through);
     const std::int64_t goal_pos = col == goal_col ? goal_row : std::int64_t{-1000};
     const Columns lines{*this, col, p.tstop_ + (dy > 0 ? p.tiles_ : 0)};
-    const std::int64_t at = dy > 0 ? scan_forward<Track>(lines, row + 1, goal_pos, through)
-                                   : scan_backward<Track>(lines, row - 1, goal_pos, through);
+    const std::int64_t at = dy > 0 ? scan_forward<Track, U>(lines, row + 1, goal_pos, through)
+                                   : scan_backward<Track, U>(lines, row - 1, goal_pos, through);
     if (at < 0) return kNone;
     steps = static_cast<std::uint32_t>(dy > 0 ? at - row : row - at);
     return static_cast<std::uint32_t>(at * stride + col);
   }
   // The first cell m of a straight scan along dir is a jump point: the goal, or a level
   // boundary where a jump along dir stops.
+  template <bool U>
   [[gnu::always_inline]] inline bool first_stops(std::uint32_t m, int dir) const noexcept {
-    return passable(m) && (m == goal || (boundary(m) && stops_at(m, dir)));
+    return passable(m) && (m == goal || (!U && boundary(m) && stops_at(m, dir)));
   }
+  template <bool U>
   std::uint32_t jump_diagonal(std::uint32_t c, std::int32_t col, std::int32_t row, int dir, std::uint32_t& steps,
                               bool& through) noexcept {
     const std::int32_t dx = kDx[dir], dy = kDy[dir];
@@ -636,7 +641,7 @@ struct JumpPointBase::Search {
       col += dx;
       row += dy;
       bool stop = n == goal;
-      if (!stop && boundary(n)) {
+      if (!U && !stop && boundary(n)) {
         stop = stops_at(n, dir);
         through = through || !stop;
       }
@@ -645,9 +650,9 @@ struct JumpPointBase::Search {
       // A scan whose first cell is a stop ends there: tested first, without the scan.
       const auto hn = static_cast<std::uint32_t>(static_cast<std::int32_t>(n) + dx);
       const auto vn = static_cast<std::uint32_t>(static_cast<std::int32_t>(n) + dv);
-      if (stop || first_stops(hn, dx > 0 ? 3 : 2) || first_stops(vn, dy > 0 ? 1 : 0) ||
-          jump_horizontal<false>(n, dx, sub, sub_through) != kNone ||
-          jump_vertical<false>(n, col, row, dy, sub, sub_through) != kNone) {
+      if (stop || first_stops<U>(hn, dx > 0 ? 3 : 2) || first_stops<U>(vn, dy > 0 ? 1 : 0) ||
+          jump_horizontal<false, U>(n, dx, sub, sub_through) != kNone ||
+          jump_vertical<false, U>(n, col, row, dy, sub, sub_through) != kNone) {
         steps = k;
         return n;
       }
@@ -656,6 +661,7 @@ struct JumpPointBase::Search {
   }
   // The jump from x (padded column col, row row) along d: its end, steps and cost (the summed
   // enter costs of its cells).
+  template <bool U>
   [[gnu::always_inline]] inline std::uint32_t jump(std::uint32_t x, std::int32_t col, std::int32_t row, int d,
                                                    std::uint32_t& steps, std::uint64_t& cost) noexcept {
     bool through = false;
@@ -664,7 +670,7 @@ struct JumpPointBase::Search {
     // cost bands): no scan.
     const auto n = static_cast<std::uint32_t>(static_cast<std::int32_t>(x) + offset(d));
     if (!passable(n)) return kNone;
-    if (n == goal || (boundary(n) && stops_at(n, d))) {
+    if (n == goal || (!U && boundary(n) && stops_at(n, d))) {
       if (d >= 4 && (!passable(static_cast<std::uint32_t>(static_cast<std::int32_t>(x) + kDx[d])) ||
                      !passable(static_cast<std::uint32_t>(static_cast<std::int32_t>(x) + kDy[d] * stride))))
         return kNone;
@@ -673,11 +679,11 @@ struct JumpPointBase::Search {
       return n;
     }
     if (kDy[d] == 0) {
-      v = jump_horizontal<true>(x, kDx[d], steps, through);
+      v = jump_horizontal<true, U>(x, kDx[d], steps, through);
     } else if (kDx[d] == 0) {
-      v = jump_vertical<true>(x, col, row, kDy[d], steps, through);
+      v = jump_vertical<true, U>(x, col, row, kDy[d], steps, through);
     } else {
-      v = jump_diagonal(x, col, row, d, steps, through);
+      v = jump_diagonal<U>(x, col, row, d, steps, through);
     }
     if (v == kNone) return kNone;
     const std::uint32_t* unit = d < 4 ? p.straight_.data() : p.diagonal_.data();
@@ -696,7 +702,8 @@ struct JumpPointBase::Search {
     return v;
   }
 
-  template <class H>
+  // U: the map has no level boundary: plain JPS, one arrival a cell, no boundary reads.
+  template <class H, bool U>
   PlanResult run(const GridView& grid, std::uint32_t start, const PlanOptions& options, PathSpan& path) noexcept;
 };
 
@@ -845,14 +852,21 @@ PlanResult JumpPointBase::plan_jumps(const GridView& grid, CellXY start, CellXY 
                goal.y + 1};
   s.init();
   const std::uint32_t st = grid.index(start);
+  const bool uniform = boundary_blocks_ == 0;
   switch (options.heuristic) {
-    case Heuristic::chebyshev: return s.run<heuristic::Chebyshev>(grid, st, options, path);
-    case Heuristic::euclidean: return s.run<heuristic::Euclidean>(grid, st, options, path);
-    default: return s.run<heuristic::Octile>(grid, st, options, path);
+    case Heuristic::chebyshev:
+      return uniform ? s.run<heuristic::Chebyshev, true>(grid, st, options, path)
+                     : s.run<heuristic::Chebyshev, false>(grid, st, options, path);
+    case Heuristic::euclidean:
+      return uniform ? s.run<heuristic::Euclidean, true>(grid, st, options, path)
+                     : s.run<heuristic::Euclidean, false>(grid, st, options, path);
+    default:
+      return uniform ? s.run<heuristic::Octile, true>(grid, st, options, path)
+                     : s.run<heuristic::Octile, false>(grid, st, options, path);
   }
 }
 
-template <class H>
+template <class H, bool U>
 PlanResult JumpPointBase::Search::run(const GridView& grid, std::uint32_t start, const PlanOptions& options,
                            PathSpan& path) noexcept {
   PlanResult r;
@@ -861,7 +875,7 @@ PlanResult JumpPointBase::Search::run(const GridView& grid, std::uint32_t start,
   std::uint32_t* const gs = p.gs_;
   std::uint16_t* const mark = p.mark_;
   std::uint16_t* const arr = p.arr_;
-  const bool merge_arrivals = p.boundary_blocks_ != 0;  // a uniform map: plain JPS, one arrival a cell
+  const bool merge_arrivals = !U;  // a uniform map: plain JPS, one arrival a cell
   detail::OpenList<std::uint32_t> open(p.keys_, p.slots_, gs, p.open_capacity_);
   const auto open_mark = static_cast<std::uint16_t>(id << 4);
   std::int32_t off[8];
@@ -902,7 +916,7 @@ PlanResult JumpPointBase::Search::run(const GridView& grid, std::uint32_t start,
     std::uint8_t dirs = kAll;
     if (u != start) {
       dirs = 0;
-      const bool weighted = boundary(u);
+      const bool weighted = !U && boundary(u);
       for (std::uint32_t m = au & 0xFFU; m != 0; m &= m - 1) {
         const int din = std::countr_zero(m);
         dirs = static_cast<std::uint8_t>(dirs | (weighted ? successors_weighted(u, din) : successors_uniform(u, din)));
@@ -914,7 +928,7 @@ PlanResult JumpPointBase::Search::run(const GridView& grid, std::uint32_t start,
       const int d = std::countr_zero(todo);
       std::uint32_t steps = 0;
       std::uint64_t seg = 0;
-      const std::uint32_t v = jump(u, uxy.x + 1, uxy.y + 1, d, steps, seg);
+      const std::uint32_t v = jump<U>(u, uxy.x + 1, uxy.y + 1, d, steps, seg);
       if (v == kNone) continue;
       const std::uint64_t gv64 = std::uint64_t{gu} + seg;
       if (gv64 >= kNone) {
