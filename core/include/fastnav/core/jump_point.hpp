@@ -38,9 +38,10 @@
 //    entries by capacity). Every arrival at a jump point's g is kept (a direction mask per
 //    cell): it is expanded for the union of their successors, and a closed jump point reached
 //    again at its g along a direction that adds successors is opened again for those. On a
-//    map with no level boundary (a count of blocks that hold one is kept with the bits) the
-//    first arrival at a g is the only one kept, as plain JPS keeps it. The argument that this
-//    is exact is in jump_point.cpp.
+//    map with no level boundary (a count of blocks that hold one is kept with the bits) a
+//    uniform instance of the search runs: the first arrival at a g is the only one kept, as
+//    plain JPS keeps it, and no boundary bit or stop plane is read. The argument that this is
+//    exact is in jump_point.cpp.
 //
 // Options answered exactly: 8-connectivity, a consistent heuristic (octile, Chebyshev,
 // Euclidean) at weight 1 (weight_q8 == 256), or weight 0 (Dijkstra over jump points); any
@@ -53,8 +54,8 @@
 // answered when a jump would take a cost past 2^32 - 1 units.
 //
 // Speed (fastnav bench, medians, one run, docs in the README): on the shared Moving AI maps
-// 1.05x (random512-10-0) to 70x (maze512-32-0) faster than the fast A*; the weighted rules'
-// bookkeeping costs those 10-15 % against the search before them. With a band of levels
+// 1.2x (random512-10-0, arena) to 87x (maze512-32-0) faster than the fast A*, the uniform
+// instance's figures (the weighted one's bookkeeping cost them 20-30 %). With a band of levels
 // 48, 32, 16 round every obstacle (--band 48,32,16): 0.26 (maze512-32-0), 0.34 (AR0011SR) and
 // 0.50 (den520d) of the A*'s median, 0.93 on brc202d and ht_chantry, and still slower on
 // random512-10-0 (1.47x): far from JPSW's >= 10x. Entering a cell costs its level, so along a
