@@ -40,7 +40,7 @@ float rear_free_m(const Cycle& cycle) {
     if (!ring.present[i] || std::fabs(m.heading_rad) <= core::deg_to_rad(91.0F)) continue;
     if (s.stamp_us < 0 || cycle.now() - s.stamp_us > kRearReadingAge) continue;
     heard = true;
-    if (!(s.range_m < p.sonar_max_range_m - 0.05F)) continue;  // nothing heard
+    if (!(s.range_m < p.echo_below_m())) continue;  // nothing heard
     // An echo in the corridor the body sweeps backing up limits the way back.
     const core::Vec2 at = core::apply(m.pose(), core::Vec2{s.range_m, 0.0F});
     if (std::fabs(at.y()) <= half_width && at.x() < 0.0F)

@@ -29,7 +29,7 @@ EchoArcs recent_echoes(const Cycle& cycle) {
   for (std::size_t i = 0; i < n; ++i) {
     const hal::SonarSample& s = state.sonars[i];
     const bool recent = ring.present[i] && s.stamp_us >= 0 && cycle.now() - s.stamp_us <= max_age_us;
-    readings[i] = core::SonarReading{s.range_m, recent && s.range_m < p.sonar_max_range_m - 0.05F};
+    readings[i] = core::SonarReading{s.range_m, recent && s.range_m < p.echo_below_m()};
   }
   const core::EchoPoints axis = core::ring_echoes(ring.mounts(), std::span<const core::SonarReading>{readings.data(), n});
   const float v = 0.5F * (state.left_wheel_mps + state.right_wheel_mps);

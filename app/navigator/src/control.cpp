@@ -60,7 +60,7 @@ Command Control::limit(const Command& wanted, const hal::RobotState& state, hal:
   for (std::size_t i = 0; i < n; ++i) {
     const hal::SonarSample& s = state.sonars[i];
     const bool current = ring.present[i] && s.stamp_us >= 0 && now_us - s.stamp_us <= kCurrentReading;
-    readings[i] = core::SonarReading{s.range_m, current && s.range_m < profile_.sonar_max_range_m - 0.05F};
+    readings[i] = core::SonarReading{s.range_m, current && s.range_m < profile_.echo_below_m()};
   }
   const core::EchoPoints echoes = core::ring_echoes(ring.mounts(), std::span<const core::SonarReading>{readings.data(), n});
   core::LimiterParams params = limiter_params(profile_, robot_.body);

@@ -25,7 +25,7 @@ BeliefStart PoseBelief::reset(const core::GridView& known, const core::GridFrame
   if (mem_.field == nullptr || mem_.localizer == nullptr) return BeliefStart::no_localizer;
   if (!mem_.field->build(known, frame)) return BeliefStart::field_refused;
   core::LocalizerParams params = profile.localizer;
-  params.max_range_m = std::min(params.max_range_m, profile.sonar_max_range_m - 0.05F);
+  params.max_range_m = std::min(params.max_range_m, profile.echo_below_m());
   params.arc_half_angle_rad = core::deg_to_rad(profile.sonar_half_angle_deg);
   params.body_clearance_m = std::min(params.body_clearance_m, robot.body.radius_m);
   mem_.localizer->start(start, profile.start_sigma_m, core::deg_to_rad(profile.start_sigma_deg), params, kParticleSeed);

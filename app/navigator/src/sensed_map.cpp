@@ -44,7 +44,7 @@ core::CellSpan SensedMap::sense(const core::Pose2& pose, const hal::RobotState& 
     const hal::SonarSample& sample = state.sonars[i];
     if (!sample.fresh || !ring.present[i]) continue;
     const core::Pose2 sensor = core::compose(pose, ring.units[i].pose());
-    core::SonarReading reading{sample.range_m, sample.range_m < p.sonar_max_range_m - 0.05F};
+    core::SonarReading reading{sample.range_m, sample.range_m < p.echo_below_m()};
     core::SonarParams cone = sonar;
     if (reading.echo) {
       const core::Vec2 point = sensor.position + sample.range_m * core::direction(sensor.heading);
@@ -65,7 +65,7 @@ core::CellSpan SensedMap::sense(const core::Pose2& pose, const hal::RobotState& 
     }
     core::InverseSonarModel model = p.sonar_model;
     if (reading.echo && sample.range_m < p.near_echo_m) model.hit_fraction = p.near_hit_fraction;
-    if (sample.range_m >= p.sonar_max_range_m - 0.05F) model.miss = p.no_echo_miss;
+    if (sample.range_m >= p.echo_below_m()) model.miss = p.no_echo_miss;
     mem_.occupancy.set_model(model);
     mem_.occupancy.integrate(frame_, sensor, reading, cone, occ);
   }

@@ -25,7 +25,9 @@ struct Profile {
   /// An echo counts as an obstacle only within the robot's radius plus this (the paper's
   /// "sensors distance parameter"); farther echoes still clear the space before them.
   float decision_distance_m = 5.0F;
-  float sonar_max_range_m = 5.0F;  ///< readings at or beyond are "no echo"
+  float sonar_max_range_m = 5.0F;  ///< readings at or beyond echo_below_m() are "no echo"
+  /// A reading below this is an echo: the no-echo range comes within 5 cm of the maximum.
+  float echo_below_m() const noexcept { return sonar_max_range_m - 0.05F; }
   /// Half the sonar's beam: the cone the inverse model and the localizer's arcs span.
   float sonar_half_angle_deg = 12.5F;
   /// The inverse sonar model (the mapping-tuned default marks only the arc's middle, 15 % of
