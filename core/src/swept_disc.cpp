@@ -6,20 +6,28 @@
 
 namespace fastnav::core {
 
-float lethal_clearance(const GridView& grid, const GridFrame& frame, const Vec2& p, float reach_m) noexcept {
+namespace {
+
+// The squared distance from p to cell c's square.
+float square_distance2(const GridFrame& frame, CellXY c, const Vec2& p) noexcept {
   const float res = frame.resolution_m;
+  const Vec2 lo = frame.origin_m + res * Vec2{static_cast<float>(c.x), static_cast<float>(c.y)};
+  const float ex = std::max({lo.x() - p.x(), 0.0F, p.x() - (lo.x() + res)});
+  const float ey = std::max({lo.y() - p.y(), 0.0F, p.y() - (lo.y() + res)});
+  return ex * ex + ey * ey;
+}
+
+}  // namespace
+
+float lethal_clearance(const GridView& grid, const GridFrame& frame, const Vec2& p, float reach_m) noexcept {
   const CellXY centre = frame.cell_of(p);
-  const auto window = static_cast<std::int32_t>(std::ceil(reach_m / res));
+  const auto window = static_cast<std::int32_t>(std::ceil(reach_m / frame.resolution_m));
   float best2 = reach_m * reach_m;
   for (std::int32_t dy = -window; dy <= window; ++dy) {
     for (std::int32_t dx = -window; dx <= window; ++dx) {
       const CellXY c{centre.x + dx, centre.y + dy};
       if (grid.at(c) != cost::lethal) continue;
-      // Distance from p to the cell's square.
-      const Vec2 lo = frame.origin_m + res * Vec2{static_cast<float>(c.x), static_cast<float>(c.y)};
-      const float ex = std::max({lo.x() - p.x(), 0.0F, p.x() - (lo.x() + res)});
-      const float ey = std::max({lo.y() - p.y(), 0.0F, p.y() - (lo.y() + res)});
-      best2 = std::min(best2, ex * ex + ey * ey);
+      best2 = std::min(best2, square_distance2(frame, c, p));
     }
   }
   return std::sqrt(best2);
@@ -62,6 +70,16 @@ float free_travel_among_m(std::span<const Vec2> points, float v_mps, float w_rad
   return sweep(Pose2{}, v_mps, w_radps, params, [&](const Vec2& at) {
     float best2 = std::numeric_limits<float>::infinity();
     for (const Vec2& q : points) best2 = std::min(best2, (q - at).squaredNorm());  // NaN points never win
+    return std::sqrt(best2);
+  });
+}
+
+float free_travel_among_cells_m(std::span<const CellXY> cells, const GridFrame& frame, const Pose2& pose, float v_mps,
+                                float w_radps, const SweptDiscParams& params) noexcept {
+  if (cells.empty()) return params.max_length_m;
+  return sweep(pose, v_mps, w_radps, params, [&](const Vec2& at) {
+    float best2 = std::numeric_limits<float>::infinity();
+    for (const CellXY& c : cells) best2 = std::min(best2, square_distance2(frame, c, at));
     return std::sqrt(best2);
   });
 }

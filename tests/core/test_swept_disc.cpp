@@ -96,3 +96,22 @@ TEST_CASE("swept disc: among echo points, the disc stops before a point it close
   const std::array<Vec2, 3> mixed{Vec2{std::nanf(""), 0.0F}, Vec2{2.0F, 0.0F}, Vec2{0.5F, 0.05F}};
   CHECK(free_travel_among_m(mixed, 0.3F, 0.0F, p) == Approx(0.5F - std::sqrt(0.28F * 0.28F - 0.05F * 0.05F)).margin(p.step_m + 1e-4F));
 }
+
+TEST_CASE("swept disc: among given cells, the disc stops before a cell's square it closes on, not one it passes") {
+  SweptDiscParams p = SweptDiscParams::for_body(test::p2dx_body());
+  p.margin_m = 0.01F;
+  const std::array<CellXY, 1> ahead{CellXY{20, 20}};  // the square [2.0, 2.1) x [2.0, 2.1)
+  const Pose2 facing{Vec2{1.5F, 2.05F}, 0.0F};
+  const float free = free_travel_among_cells_m(ahead, kFrame, facing, 0.3F, 0.0F, p);
+  CHECK(free == Approx(0.5F - 0.26F).margin(p.step_m + 1e-4F));  // to its square's face, not its centre
+  CHECK(free <= 0.24F + 1e-4F);
+  // The same cell as a lethal one of a grid gives the same length.
+  Grid<40, 40> g;
+  REQUIRE(g.resize(40, 40) == GridStatus::ok);
+  g.set({20, 20}, cost::lethal);
+  CHECK(free == Approx(free_travel_m(g.view(), kFrame, facing, 0.3F, 0.0F, p)));
+  CHECK(free_travel_among_cells_m(ahead, kFrame, facing, -0.3F, 0.0F, p) == Approx(p.max_length_m));  // backing away
+  const Pose2 passing{Vec2{1.5F, 2.05F + 0.05F + 0.27F}, 0.0F};  // straight on, 0.27 m off its square
+  CHECK(free_travel_among_cells_m(ahead, kFrame, passing, 0.3F, 0.0F, p) == Approx(p.max_length_m));
+  CHECK(free_travel_among_cells_m(std::span<const CellXY>{}, kFrame, facing, 0.3F, 0.0F, p) == Approx(p.max_length_m));
+}

@@ -129,6 +129,8 @@ const std::map<std::string, Setter>& setters() {
       {"clear_radius_m", real(&Profile::clear_radius_m, 0.0, 5.0)},
       {"max_recoveries", integer(&Profile::max_recoveries, 0, 100)},
       {"max_closer_looks", integer(&Profile::max_closer_looks, 0, 100)},
+      {"monitor_suspect_log_odds", integer(&Profile::monitor_suspect_log_odds, 0, 30)},
+      {"monitor_suspect_margin_m", real(&Profile::monitor_suspect_margin_m, 0.0, 0.5)},
       {"closer_look_range_m", real(&Profile::closer_look_range_m, 0.0, 10.0)},
       {"progress_timeout_s", real(&Profile::progress_timeout_s, 1.0, 3600.0)},
       {"progress_m", real(&Profile::progress_m, 0.01, 10.0)},

@@ -50,6 +50,34 @@ EchoArcs recent_echoes(const Cycle& cycle) {
   return echoes;
 }
 
+// The cells near the robot the sonars have some evidence of (log-odds at or above the
+// profile's threshold) that are not yet occupied, away from the known map's obstacles.
+struct Suspects {
+  std::array<core::CellXY, 64> cells{};
+  std::size_t count = 0;
+  std::span<const core::CellXY> span() const noexcept { return {cells.data(), count}; }
+};
+
+Suspects suspect_cells(const Cycle& cycle) {
+  Suspects out;
+  const int threshold = cycle.profile.monitor_suspect_log_odds;
+  if (cycle.occupancy == nullptr || threshold <= 0) return out;
+  const core::OccupancyGridBase& occ = *cycle.occupancy;
+  const core::CellXY c = cycle.frame.cell_of(cycle.pose.position);
+  const auto r = static_cast<std::int32_t>(std::ceil(0.8F / cycle.frame.resolution_m));
+  for (std::int32_t dy = -r; dy <= r; ++dy)
+    for (std::int32_t dx = -r; dx <= r; ++dx) {
+      const core::CellXY q{c.x + dx, c.y + dy};
+      if (occ.log_odds(q) < threshold || occ.state(q) == core::CellState::occupied || out.count == out.cells.size()) continue;
+      bool beside_known = false;
+      for (std::int32_t ky = -1; ky <= 1 && !beside_known; ++ky)
+        for (std::int32_t kx = -1; kx <= 1; ++kx)
+          if (cycle.known_map.at(core::CellXY{q.x + kx, q.y + ky}) == core::cost::lethal) beside_known = true;
+      if (!beside_known) out.cells[out.count++] = q;
+    }
+  return out;
+}
+
 }  // namespace
 
 Motion monitored(const Cycle& cycle, float v, float w, bool may_creep, bool* held) {
@@ -65,9 +93,13 @@ Motion monitored(const Cycle& cycle, float v, float w, bool may_creep, bool* hel
   const float v_now = 0.5F * (state.left_wheel_mps + state.right_wheel_mps);
   const float v_check = std::fabs(v_now) > std::fabs(v) ? v_now : v;
   const EchoArcs echoes = p.monitor_echoes ? recent_echoes(cycle) : EchoArcs{};
+  const Suspects suspects = suspect_cells(cycle);
+  core::SweptDiscParams suspect_zone = params;
+  suspect_zone.margin_m = p.monitor_suspect_margin_m;
   auto free_within = [&](float turn, const core::SweptDiscParams& zone) {
-    return std::min(core::free_travel_m(cycle.costmap, cycle.frame, cycle.pose, v_check, turn, zone),
-                    core::free_travel_among_m(echoes.span(), v_check, turn, params));
+    return std::min({core::free_travel_m(cycle.costmap, cycle.frame, cycle.pose, v_check, turn, zone),
+                     core::free_travel_among_m(echoes.span(), v_check, turn, params),
+                     core::free_travel_among_cells_m(suspects.span(), cycle.frame, cycle.pose, v_check, turn, suspect_zone)});
   };
   auto free_with = [&](float turn) { return free_within(turn, params); };
   Motion out{v, w};

@@ -373,6 +373,47 @@ TEST_CASE("parts: the collision monitor stops for an echo the map has not marked
   CHECK(heard_driving == Approx(heard_now_nearer).margin(0.01F));
 }
 
+TEST_CASE("parts: the collision monitor keeps the disc off cells the sonars have some evidence of, away from known obstacles") {
+  World w;  // a free map and costmap: only the evidence can stop the robot
+  core::OccupancyGrid<kSide, kSide> evidence;
+  REQUIRE(evidence.reset(kSide, kSide));
+  // One echo at 1.2 m from a sonar at (1.0, 2.05) looking along +x: weak evidence (one echo is
+  // not enough to mark) on the cell whose square starts at x = 2.2 m, on the axis.
+  core::SonarParams cone;
+  cone.half_angle_rad = core::deg_to_rad(w.profile.sonar_half_angle_deg);
+  cone.max_range_m = w.profile.sonar_max_range_m;
+  core::CellList<64> changed;
+  core::CellSpan span = changed.span();
+  (void)evidence.integrate(w.frame, core::Pose2{core::Vec2{1.0F, 2.05F}, 0.0F}, core::SonarReading{1.2F, true}, cone, span);
+  REQUIRE(evidence.log_odds({22, 20}) >= w.profile.monitor_suspect_log_odds);
+  REQUIRE(evidence.state({22, 20}) != core::CellState::occupied);
+  // Heading at them, 5 mm inside the suspect margin: stopped; with the key off: the speed wanted.
+  w.pose = core::Pose2{core::Vec2{2.2F - 0.25F - w.profile.monitor_suspect_margin_m + 0.005F, 2.05F}, 0.0F};
+  auto with_evidence = [&](const core::GridView& known) {
+    return nav::detail::Cycle{w.profile, w.robot, w.frame, known, w.view, w.pose, w.state, w.driven_m, w.trajectory, &evidence};
+  };
+  CHECK(nav::detail::monitored(with_evidence(w.view), 0.3F, 0.0F).v_mps == 0.0F);
+  CHECK(nav::detail::monitored(w.cycle(), 0.3F, 0.0F).v_mps == Approx(0.3F));  // no evidence given
+  w.profile.monitor_suspect_log_odds = 0;
+  CHECK(nav::detail::monitored(with_evidence(w.view), 0.3F, 0.0F).v_mps == Approx(0.3F));
+  w.profile.monitor_suspect_log_odds = 1;
+  // 5 cm farther: the disc may come that near, slowed to stop in time.
+  w.pose.position.x() -= 0.05F;
+  const float slowed = nav::detail::monitored(with_evidence(w.view), 0.3F, 0.0F).v_mps;
+  CHECK(slowed > 0.0F);
+  CHECK(slowed < 0.3F);
+  // Beside a known obstacle the evidence is the map's to judge (here the costmap has nothing).
+  core::Grid<kSide, kSide> known_grid;
+  REQUIRE(known_grid.resize(kSide, kSide, core::cost::free_space) == core::GridStatus::ok);
+  known_grid.set({23, 20}, core::cost::lethal);
+  known_grid.set({23, 19}, core::cost::lethal);
+  known_grid.set({23, 21}, core::cost::lethal);
+  known_grid.set({23, 18}, core::cost::lethal);
+  known_grid.set({23, 22}, core::cost::lethal);
+  w.pose.position.x() += 0.05F;
+  CHECK(nav::detail::monitored(with_evidence(known_grid.view()), 0.3F, 0.0F).v_mps == Approx(0.3F));
+}
+
 TEST_CASE("parts: inside its margin the collision monitor lets a robot it has held still creep, and stops it at the stop margin") {
   World w;
   w.wall_x(23);  // a wall whose cells' squares start at x = 2.3 m

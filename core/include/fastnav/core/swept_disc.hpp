@@ -47,6 +47,12 @@ float free_travel_m(const GridView& grid, const GridFrame& frame, const Pose2& p
 /// points); allocates nothing.
 float free_travel_among_m(std::span<const Vec2> points, float v_mps, float w_radps, const SweptDiscParams& params) noexcept;
 
+/// free_travel_m among the squares of `cells` alone (map frame `frame`, as the pose), not a
+/// grid's lethal cells: cells some evidence says may hold an obstacle, say. max_length_m when
+/// `cells` is empty. O(max_length / step x cells); allocates nothing.
+float free_travel_among_cells_m(std::span<const CellXY> cells, const GridFrame& frame, const Pose2& pose, float v_mps,
+                                float w_radps, const SweptDiscParams& params) noexcept;
+
 /// The largest speed that stops within `free_m` after the latency: v * latency + v^2 / (2 decel)
 /// <= free_m. 0 when free_m <= 0. O(1).
 float stoppable_speed(float free_m, const SweptDiscParams& params) noexcept;

@@ -100,7 +100,7 @@ class Navigator {
  private:
   detail::Cycle cycle() const {
     return detail::Cycle{setup_.profile, robot_model_, setup_.frame, *setup_.known_map, sensed_.costmap(),
-                         pose_, state_, report_.path_length_m, trail_.positions()};
+                         pose_, state_, report_.path_length_m, trail_.positions(), &sensed_.occupancy()};
   }
   void sense();
   void relocalized();

@@ -120,6 +120,16 @@ struct Profile {
   float monitor_creep_mps = 0.05F;
   float monitor_stop_margin_m = 0.02F;
   float monitor_creep_after_s = 0.0F;
+  /// The monitor also keeps the disc `monitor_suspect_margin_m` off the squares of cells near
+  /// the robot the sonars have some evidence of (log-odds at least `monitor_suspect_log_odds`)
+  /// but not yet enough to mark: a box corner heard at the edge of a few cones, then lost in
+  /// the blind gap between the 50 and 90 degree sonars while the robot turns into it (issue 15:
+  /// random seed 385 at typical). Cells beside a known obstacle are left to the map (a docked
+  /// robot would be held by its own wall's stray evidence). A small margin: such cells are
+  /// often free, and the planner does not see them. At typical over random seeds 1..1200:
+  /// 0 contacts and 0 wrong answers, against 1 and 0 off; 0.02 m gave 1 contact. 0: off.
+  int monitor_suspect_log_odds = 1;
+  float monitor_suspect_margin_m = 0.01F;
   /// The monitor also sweeps the disc among the sonars' echoes of the last
   /// `monitor_echo_age_s` (in the robot's frame, moved back by the present motion for their
   /// age): what is heard now is there whatever the pose estimate's error and whether or not

@@ -5,6 +5,7 @@
 
 #include "fastnav/core/geometry.hpp"
 #include "fastnav/core/grid.hpp"
+#include "fastnav/core/occupancy.hpp"
 #include "fastnav/core/robot.hpp"
 #include "fastnav/hal/robot_base.hpp"
 #include "fastnav/navigator/profile.hpp"
@@ -21,6 +22,7 @@ struct Cycle {
   const hal::RobotState& state;      ///< this cycle's robot state
   double driven_m;                   ///< odometry distance since the start
   std::span<const core::Vec2> trajectory;  ///< map-frame positions, one per cycle so far
+  const core::OccupancyGridBase* occupancy = nullptr;  ///< the sensed evidence (map frame), if any
   hal::Micros now() const noexcept { return state.stamp_us; }
   /// Until the robot has driven kStartMoveM it is starting (no covered ground behind it).
   bool starting() const noexcept;
