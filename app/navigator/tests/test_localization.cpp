@@ -134,3 +134,19 @@ TEST_CASE("navigator: a box a closer look forgets does not drag the pose, nor lo
   CHECK(o.collisions == 0);
   CHECK(o.max_pose_error_m < 0.15F);
 }
+
+TEST_CASE("navigator: a box corner lost in the sonars' blind gap is not touched (random 385 at typical)") {
+  // Seed 385: passing a box's corner with the box on its left, the robot turns into it. The
+  // corner was heard at the edge of a few cones (weak evidence, not yet marked) and then sat in
+  // the gap between the 50 and 90 degree sonars; the monitor keeps the disc off such cells.
+  const std::uint64_t seed = 385;
+  host_sim::SimulatedBaseOptions options;
+  const scenarios::Scenario s = scenarios::random_scenario(seed, options.model.robot.body);
+  REQUIRE_FALSE(s.goal_reachable_in_truth);
+  const Outcome o = run(s, s.start, "typical", true, seed);
+  CHECK(o.state == nav::NavState::unreachable);
+  CHECK(o.collisions == 0);
+  // Without it, the graze.
+  const Outcome without = run(s, s.start, "typical", true, seed, [](nav::Profile& p) { p.monitor_suspect_log_odds = 0; });
+  CHECK(without.collisions > 0);
+}
