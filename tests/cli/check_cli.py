@@ -64,7 +64,7 @@ def bench_json(fastnav, map_path):
         fail("bench exited non-zero", p)
     j = json_of(p)
     for key in ("fastnav_median_us", "boost_median_us", "textbook_median_us", "ratio_vs_boost", "ratio_vs_textbook",
-                "jps_median_us", "ratio_jps_vs_astar"):
+                "jps_median_us", "ratio_jps_vs_astar", "jps_alone_median_us", "jps_alone_p99_us"):
         if key not in j or not isinstance(j[key], (int, float)) or not math.isfinite(j[key]) or j[key] <= 0:
             fail(f"key {key} missing or not a positive number", p)
     if j["disagreements"] != 0 or j["textbook_queries"] < 1:

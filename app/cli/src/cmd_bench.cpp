@@ -114,6 +114,13 @@ int bench_command(const BenchArgs& args) {
     }
   }
 
+  // The jump points again alone, query after query as warthog's runner times its searches:
+  // interleaved with the A* runs above, whose per-cell arrays (MiBs on a 512 x 512 map) evict
+  // the jump points' bit views from the caches between its queries.
+  Column jps_alone;
+  if (with_jps)
+    for (const auto& q : queries) jps_alone.micros.push_back(ws.plan(q, options, PlannerKind::jps).micros);
+
   // The textbook A* is quadratic: a random subset, as many queries as the time budget allows.
   std::vector<std::size_t> order(queries.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
@@ -142,7 +149,7 @@ int bench_command(const BenchArgs& args) {
     bucket_ns += bucket.micros[i] * 1000.0;
     bucket_exp += bucket.expansions[i];
   }
-  const Summary jp = summarize(jps.micros), je = summarize(jps.expansions);
+  const Summary jp = summarize(jps.micros), je = summarize(jps.expansions), jpa = summarize(jps_alone.micros);
   // The peers are compared with the planner --planner names.
   const Summary f = kind == PlannerKind::jps ? jp : a;
   const double r_jps = with_jps ? ratio(jp.median, a.median) : 0.0;
@@ -165,6 +172,8 @@ int bench_command(const BenchArgs& args) {
         {"jps_median_us", with_jps ? nlohmann::json(jp.median) : nlohmann::json(nullptr)},
         {"jps_mean_us", with_jps ? nlohmann::json(jp.mean) : nlohmann::json(nullptr)},
         {"jps_p99_us", with_jps ? nlohmann::json(jp.p99) : nlohmann::json(nullptr)},
+        {"jps_alone_median_us", with_jps ? nlohmann::json(jpa.median) : nlohmann::json(nullptr)},
+        {"jps_alone_p99_us", with_jps ? nlohmann::json(jpa.p99) : nlohmann::json(nullptr)},
         {"jps_mean_expansions", with_jps ? nlohmann::json(je.mean) : nlohmann::json(nullptr)},
         {"jps_median_expansions", with_jps ? nlohmann::json(je.median) : nlohmann::json(nullptr)},
         {"ratio_jps_vs_astar", with_jps ? nlohmann::json(r_jps) : nlohmann::json(nullptr)},
@@ -211,6 +220,9 @@ int bench_command(const BenchArgs& args) {
     if (with_jps)
       std::printf("  %-22s %8zu %11.1f %11.1f %11.1f %12.0f  jps/astar %.3f (%.1fx faster)\n", "fastnav jump points",
                   jps.micros.size(), jp.median, jp.mean, jp.p99, je.mean, r_jps, ratio(a.median, jp.median));
+    if (with_jps)
+      std::printf("  %-22s %8zu %11.1f %11.1f %11.1f %12s  the same, query after query alone (warm caches)\n",
+                  "jump points alone", jps_alone.micros.size(), jpa.median, jpa.mean, jpa.p99, "");
     if (args.bucket_queue) {
       std::printf("  %-22s %8zu %11.1f %11.1f %11.1f %12.0f  buckets/heap %.3f (median); ns per expansion: heap %.1f, "
                   "buckets %.1f; %zu queries expanded otherwise\n",
