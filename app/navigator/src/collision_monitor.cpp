@@ -50,10 +50,16 @@ EchoArcs recent_echoes(const Cycle& cycle) {
   return echoes;
 }
 
-// The cells near the robot the sonars have some evidence of (log-odds at or above the
-// profile's threshold) that are not yet occupied, away from the known map's obstacles.
+// The cells within kSuspectReachM of the robot the sonars have some evidence of (log-odds at or
+// above the profile's threshold) that are not yet occupied, away from the known map's
+// obstacles; ring by ring outwards, so that the nearest are kept when there are more than fit.
+// The reach: the disc's radius, its margin and the braking distance from full speed (0.4 m/s
+// brakes in 0.35 m) with room to spare.
+constexpr float kSuspectReachM = 0.8F;
+constexpr std::size_t kMaxSuspects = 64;
+
 struct Suspects {
-  std::array<core::CellXY, 64> cells{};
+  std::array<core::CellXY, kMaxSuspects> cells{};
   std::size_t count = 0;
   std::span<const core::CellXY> span() const noexcept { return {cells.data(), count}; }
 };
@@ -64,17 +70,25 @@ Suspects suspect_cells(const Cycle& cycle) {
   if (cycle.occupancy == nullptr || threshold <= 0) return out;
   const core::OccupancyGridBase& occ = *cycle.occupancy;
   const core::CellXY c = cycle.frame.cell_of(cycle.pose.position);
-  const auto r = static_cast<std::int32_t>(std::ceil(0.8F / cycle.frame.resolution_m));
-  for (std::int32_t dy = -r; dy <= r; ++dy)
-    for (std::int32_t dx = -r; dx <= r; ++dx) {
-      const core::CellXY q{c.x + dx, c.y + dy};
-      if (occ.log_odds(q) < threshold || occ.state(q) == core::CellState::occupied || out.count == out.cells.size()) continue;
-      bool beside_known = false;
-      for (std::int32_t ky = -1; ky <= 1 && !beside_known; ++ky)
-        for (std::int32_t kx = -1; kx <= 1; ++kx)
-          if (cycle.known_map.at(core::CellXY{q.x + kx, q.y + ky}) == core::cost::lethal) beside_known = true;
-      if (!beside_known) out.cells[out.count++] = q;
+  auto consider = [&](core::CellXY q) {
+    if (out.count == out.cells.size() || occ.log_odds(q) < threshold || occ.state(q) == core::CellState::occupied) return;
+    for (std::int32_t ky = -1; ky <= 1; ++ky)
+      for (std::int32_t kx = -1; kx <= 1; ++kx)
+        if (cycle.known_map.at(core::CellXY{q.x + kx, q.y + ky}) == core::cost::lethal) return;
+    out.cells[out.count++] = q;
+  };
+  const auto reach = static_cast<std::int32_t>(std::ceil(kSuspectReachM / cycle.frame.resolution_m));
+  consider(c);
+  for (std::int32_t k = 1; k <= reach; ++k) {
+    for (std::int32_t d = -k; d <= k; ++d) {
+      consider({c.x + d, c.y - k});
+      consider({c.x + d, c.y + k});
     }
+    for (std::int32_t d = -k + 1; d <= k - 1; ++d) {
+      consider({c.x - k, c.y + d});
+      consider({c.x + k, c.y + d});
+    }
+  }
   return out;
 }
 

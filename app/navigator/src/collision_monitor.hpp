@@ -6,12 +6,13 @@
 namespace fastnav::nav::detail {
 
 /// (v, w) as the monitor lets it through: the speed capped so the disc stops before any lethal
-/// cell on its arc, the turn kept unless it swings the present motion into one (then straight
-/// on, the present turn rate or half the turn, whichever leaves most room). Off in the
-/// profile: (v, w) unchanged. `may_creep`: the robot has stood still for the monitor for
+/// cell on its arc (and before the recent echoes, and `monitor_suspect_margin_m` short of cells
+/// the sonars have some evidence of: profile.hpp), the turn kept unless it swings the present
+/// motion into one (then straight on, the present turn rate or half the turn, whichever leaves
+/// most room). Off in the profile: (v, w) unchanged. `may_creep`: the robot has stood still for the monitor for
 /// monitor_creep_after_s; inside the margin it may creep to the stop margin (profile.hpp).
 /// `held` (if given): the margin alone would hold a wanted speed still (below kHeldSpeedMps),
-/// creeping or not. O(arc samples x window cells); allocates nothing.
+/// creeping or not. O(arc samples x (window cells + 64 suspect cells)); allocates nothing.
 Motion monitored(const Cycle& cycle, float v, float w, bool may_creep = false, bool* held = nullptr);
 
 /// A wanted speed the monitor caps below this is one it holds still.
