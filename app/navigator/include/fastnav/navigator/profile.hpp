@@ -127,7 +127,9 @@ struct Profile {
   /// random seed 385 at typical). Cells beside a known obstacle are left to the map (a docked
   /// robot would be held by its own wall's stray evidence). A small margin: such cells are
   /// often free, and the planner does not see them. At typical over random seeds 1..1200:
-  /// 0 contacts and 0 wrong answers, against 1 and 0 off; 0.02 m gave 1 contact. 0: off.
+  /// 0 contacts and 0 wrong answers, against 1 and 0 off; 0.02 m gave 1 contact. The price: at
+  /// ideal, seed 284 (a goal past a box with 5 cm to spare) is given up, held by a smear cell in
+  /// front of the box's face that looks to the sonars as seed 385's corner does. 0: off.
   int monitor_suspect_log_odds = 1;
   float monitor_suspect_margin_m = 0.01F;
   /// The monitor also sweeps the disc among the sonars' echoes of the last
